@@ -47,7 +47,8 @@ from scipy.interpolate import CubicSpline
 from seakeep.errors import InputError, check_option
 from seakeep.hydro.section2d import SectionSolution, solve_sections
 
-__all__ = ["StripResult", "strip_radiation", "strip_excitation", "section_excitation", "DOFS", "section_solutions"]
+__all__ = ["StripResult", "strip_radiation", "strip_excitation", "section_excitation", "DOFS", "section_solutions",
+           "speed_coupling"]
 
 #: DOFs of the strip theories, in order.
 DOFS = ("Sway", "Heave", "Roll", "Pitch", "Yaw")
@@ -66,6 +67,38 @@ def _column_factor(dof, x, omega, u):
     one = np.ones_like(x)
     c, e = {"Pitch": (-x, 1.0), "Yaw": (x, -1.0)}.get(dof, (one, 0.0))
     return 1j * omega[:, None] * c[None, :] + u * e
+
+
+def speed_coupling(dofs) -> tuple:
+    """The constant matrices L and Q (n, n) that factor STF's speed terms.
+
+    With 𝓜⁰(ω) = A⁰(ω) + B⁰(ω)/(iω) of the hull at rest (the strip sums ∫ w_k c_j (a + b/iω) dx)
+    and 𝓔(ω) = 𝓣(x_aft) − 𝓣(x_fwd) its sectional values at the end stations, the STF operator of
+    :func:`assemble` is exactly
+
+        T(ω) = −(iω + U Q) 𝓜⁰(ω) (iω + U L) − U 𝓔(ω) (iω + U L),      F = T η,
+
+    because v_j = iω c_j + U e_j and iω w_k + U w_k' are the zero-speed factors recombined:
+    e_pitch = c_heave, e_yaw = −c_sway (L[Heave, Pitch] = 1, L[Sway, Yaw] = −1: the stream seen
+    by the pitched or yawed hull), w_pitch' = −w_heave, w_yaw' = w_sway (Q[Pitch, Heave] = −1,
+    Q[Yaw, Sway] = 1: the moment of the x-derivative). The zero-speed kernels then act on
+    ẋ + U L x — causal by construction (:func:`seakeep.retardation.strip_speed_model`).
+
+    Raises
+    ------
+    InputError
+        When ``dofs`` holds Pitch without Heave, or Yaw without Sway (the factors need both).
+    """
+    dofs = tuple(dofs)
+    n = len(dofs)
+    lm, qm = np.zeros((n, n)), np.zeros((n, n))
+    for rot, trans, el, q in (("Pitch", "Heave", 1.0, -1.0), ("Yaw", "Sway", -1.0, 1.0)):
+        if rot in dofs:
+            if trans not in dofs:
+                raise InputError(f"the speed terms of {rot} act through {trans}; got dofs {dofs}: add {trans!r}.")
+            lm[dofs.index(trans), dofs.index(rot)] = el
+            qm[dofs.index(rot), dofs.index(trans)] = q
+    return lm, qm
 
 
 def _integral(f, x):

@@ -7,6 +7,8 @@ fit_radiation, RadiationModel, StateSpace, FitReport
     A∞, B∞, C∞ and a report (order, R² per entry, poles, passivity, band).
 impulse_response, asymptotics, radiation_data
     K(t) of every entry; A∞ by Ogilvie's relation, B∞, C∞ and the damping's tail.
+strip_speed_model, stf_at_speed
+    STF at forward speed from zero-speed kernels and STF's exact speed operators (causal).
 convolve_memory
     The direct convolution ∫K(t − τ) ẋ(τ) dτ, the slow exact reference.
 
@@ -16,6 +18,7 @@ It imports :mod:`seakeep.hydro` and the root only.
 from seakeep.retardation.convolution import convolve_memory
 from seakeep.retardation.impulse import asymptotics, impulse_response, radiation_data
 from seakeep.retardation.model import FitReport, RadiationModel, StateSpace, fit_radiation
+from seakeep.retardation.speed import stf_at_speed, strip_speed_model
 
 __all__ = ["fit_radiation", "RadiationModel", "StateSpace", "FitReport", "impulse_response", "asymptotics",
-           "radiation_data", "convolve_memory"]
+           "radiation_data", "convolve_memory", "strip_speed_model", "stf_at_speed"]

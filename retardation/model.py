@@ -42,15 +42,25 @@ def _frozen(a) -> np.ndarray:
 
 @dataclass(frozen=True)
 class StateSpace:
-    """A continuous state-space block (A, B, C, D), plain read-only arrays."""
+    """A continuous state-space block, plain read-only arrays:
+
+        ξ' = A ξ + B ẋ + E x,     μ = C ξ + D ẋ.
+
+    The memory of a fit takes the velocity only (E = 0). ``E``, the input of the position, is
+    the speed term of a strip-theory model built from zero-speed kernels
+    (:func:`seakeep.retardation.strip_speed_model`: the kernels act on ẋ + U L x).
+    """
 
     A: np.ndarray
     B: np.ndarray
     C: np.ndarray
     D: np.ndarray
+    E: np.ndarray | None = None
 
     def __post_init__(self):
-        for k in "ABCD":
+        if self.E is None:
+            object.__setattr__(self, "E", np.zeros_like(np.asarray(self.B, dtype=float)))
+        for k in "ABCDE":
             object.__setattr__(self, k, _frozen(getattr(self, k)))
 
     @property
@@ -58,13 +68,14 @@ class StateSpace:
         return self.A.shape[0]
 
     def transfer(self, s) -> np.ndarray:
-        """C (sI − A)⁻¹ B + D at the complex frequencies s (K,) → (K, n, n)."""
+        """μ(s)/ẋ(s) = C (sI − A)⁻¹ (B + E/s) + D at the complex frequencies s (K,) → (K, n, n)."""
         s = np.atleast_1d(np.asarray(s, complex))
         eye = np.eye(self.order)
-        return np.stack([self.C @ np.linalg.solve(si * eye - self.A, self.B) + self.D for si in s])
+        return np.stack([self.C @ np.linalg.solve(si * eye - self.A, self.B + self.E / si) + self.D for si in s])
 
     def impulse(self, t) -> np.ndarray:
-        """C e^{At} B (T, n, n) at times t ≥ 0 (D contributes a delta at 0 and is left out)."""
+        """C e^{At} B (T, n, n) at times t ≥ 0 — the kernel of the velocity input (D contributes a
+        delta at 0 and is left out; E, the position input, is not in it)."""
         from scipy.linalg import expm
 
         t = np.asarray(t, float)
@@ -181,6 +192,7 @@ class RadiationModel:
              "memory_B": (("state", "radiating_dof"), np.array(self.memory.B)),
              "memory_C": (("influenced_dof", "state_in"), np.array(self.memory.C)),
              "memory_D": (("influenced_dof", "radiating_dof"), np.array(self.memory.D)),
+             "memory_E": (("state", "radiating_dof"), np.array(self.memory.E)),
              "r2_added_mass": (("influenced_dof", "radiating_dof"), np.array(self.report.r2_added_mass)),
              "r2_damping": (("influenced_dof", "radiating_dof"), np.array(self.report.r2_damping)),
              "impulse_r2": (("influenced_dof", "radiating_dof"), np.array(self.report.impulse_r2)),
@@ -194,7 +206,7 @@ class RadiationModel:
                    "passivity_margin": self.report.passivity_margin, "band_min": self.report.band[0],
                    "band_max": self.report.band[1], "low_frequency": self.report.low_frequency,
                    "passivity_enforced": int(self.report.passivity_enforced),
-                   "memory": "mu(s) = (C (sI - A)^-1 B + D) xdot(s); radiation force -A_inf xddot - B_inf xdot "
+                   "memory": "xi' = A xi + B xdot + E x, mu = C xi + D xdot; radiation force -A_inf xddot - B_inf xdot "
                              "- C_inf x - mu"})
         return ds
 
@@ -217,7 +229,8 @@ class RadiationModel:
         return cls(dofs=tuple(str(d) for d in ds["influenced_dof"].values),
                    forward_speed=float(ds["forward_speed"].values), added_mass_inf=v["added_mass_inf"],
                    damping_inf=v["damping_inf"], stiffness_inf=v["stiffness_inf"],
-                   memory=StateSpace(v["memory_A"], v["memory_B"], v["memory_C"], v["memory_D"]), report=rep)
+                   memory=StateSpace(v["memory_A"], v["memory_B"], v["memory_C"], v["memory_D"], v.get("memory_E")),
+                   report=rep)
 
 
 def r_squared(y, yhat, axis=0):

@@ -1,7 +1,7 @@
 """The Cummins equation in the time domain: one linear state vector, exact discretisation.
 
     (M + A∞) ẍ + (B∞ + B_v) ẋ + (C + C∞) x + μ = F_wave(t) + F_act(t),
-    ξ' = A_m ξ + B_m ẋ,   μ = C_m ξ + D_m ẋ       (the radiation memory, seakeep.retardation)
+    ξ' = A_m ξ + B_m ẋ + E_m x,   μ = C_m ξ + D_m ẋ      (the radiation memory, seakeep.retardation)
 
 is written z' = 𝒜 z + ℬ F with z = (x, ẋ, ξ). It is linear and time-invariant, so it is
 discretised exactly for forcing that is linear over each step (first-order hold): one matrix
@@ -57,6 +57,7 @@ def _continuous(vessel, memory: bool = True):
     if m:
         a[n:2 * n, 2 * n:] = -minv @ mem.C
         a[2 * n:, n:2 * n] = mem.B
+        a[2 * n:, :n] = mem.E
         a[2 * n:, 2 * n:] = mem.A
     b = np.zeros((2 * n + m, n))
     b[n:2 * n] = minv
