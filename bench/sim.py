@@ -39,6 +39,13 @@ def main() -> int:
     simulate(v, None, realization=rz, duration=600.0, dt=dt)
     open_s = time.perf_counter() - t0
 
+    # the same run with STF radiation (zero-speed kernels and speed operators: more memory states)
+    v_stf = default_vessel(forward_speed=u, theory="stf")
+    simulate(v_stf, None, realization=rz, duration=10.0, dt=dt)
+    t0 = time.perf_counter()
+    simulate(v_stf, None, realization=rz, duration=600.0, dt=dt)
+    open_stf = time.perf_counter() - t0
+
     sim = Simulator(v, rz, dt)
     n_steps = 6000
     t0 = time.perf_counter()
@@ -57,6 +64,8 @@ def main() -> int:
     single_per_run = step_s * dur / dt  # the step API, timed above, for one 60 s run
     rows = [
         {"case": "simulate, open loop, 600 s", "wall_s": open_s, "realtime_factor": 600.0 / open_s},
+        {"case": f"same, STF radiation ({v_stf.radiation.memory.order} memory states, 2.5D "
+                 f"{v.radiation.memory.order})", "wall_s": open_stf, "realtime_factor": 600.0 / open_stf},
         {"case": "Simulator.step (per step)", "wall_s": step_s, "realtime_factor": dt / step_s},
         {"case": f"simulate_many, {runs} runs of {dur:g} s (per run)", "wall_s": batch_per_run,
          "realtime_factor": dur / batch_per_run},
@@ -65,9 +74,9 @@ def main() -> int:
         {"case": f"single runs through the step API, {dur:g} s (per run)", "wall_s": single_per_run,
          "realtime_factor": dur / single_per_run},
     ]
-    print(f"{'case':<52} {'wall [s]':>10} {'sim/wall':>10}")
+    print(f"{'case':<58} {'wall [s]':>10} {'sim/wall':>10}")
     for r in rows:
-        print(f"{r['case']:<52} {r['wall_s']:>10.4g} {r['realtime_factor']:>10.0f}")
+        print(f"{r['case']:<58} {r['wall_s']:>10.4g} {r['realtime_factor']:>10.0f}")
     speedup = single_per_run / batch_per_run
     speedup_common = single_per_run / common_per_run
     print(f"open loop {600.0 / open_s:.0f}x real time (target >= 1000); batch {speedup:.0f}x faster per run than "

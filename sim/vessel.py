@@ -24,7 +24,7 @@ from seakeep.conventions import dof_indices
 from seakeep.errors import InputError, check_option
 from seakeep.hydro import Hull, MassProperties, solve
 from seakeep.hydro.dataset import load, to_netcdf
-from seakeep.retardation import RadiationModel, fit_radiation
+from seakeep.retardation import RadiationModel, fit_radiation, strip_speed_model
 
 __all__ = ["VesselModel", "default_vessel", "cache_dir"]
 
@@ -103,6 +103,10 @@ class VesselModel:
             U [m/s] > 0 (the 2.5D theory needs speed).
         theory
             Radiation theory: "2.5d-linear" (default), "stf" or "strip"; the excitation is STF's.
+            The 2.5D and ordinary strip data are fitted at speed (:func:`fit_radiation`); STF is
+            built from its zero-speed kernels and exact speed operators
+            (:func:`~seakeep.retardation.strip_speed_model`) — a fit of STF's own coefficients
+            at speed is unstable in the time domain.
         dofs
             DOFs to simulate: heave and pitch (head seas) by default, or all five.
         headings
@@ -154,7 +158,13 @@ class VesselModel:
                 warnings.filterwarnings("ignore", message=r".*tau = omega U / g.*")
                 ds = solve(hull, forward_speed=u, omega=w, wave_omega=ww, wave_direction=beta, theory=theory,
                            rho=rho, g=g, dofs=dofs, progress=progress)
-            model = fit_radiation(ds, tol=fit_tol, max_order=40)
+            if theory == "stf":
+                # STF at speed from zero-speed kernels and its exact speed operators (causal)
+                rest = solve(hull, forward_speed=0.0, omega=w, theory="stf", rho=rho, g=g, dofs=dofs,
+                             keep_sections=True)
+                model = strip_speed_model(rest, forward_speed=u, tol=fit_tol, max_order=40)
+            else:
+                model = fit_radiation(ds, tol=fit_tol, max_order=40)
             if cache:
                 folder.mkdir(parents=True, exist_ok=True)
                 to_netcdf(ds, folder / "hydro.nc")
@@ -191,8 +201,8 @@ class VesselModel:
             cause = ("with sway and yaw and nothing to keep the course (no rudder or autopilot in the model), a "
                      "directionally unstable hull drifts off — add course keeping, or simulate heave and pitch"
                      if {"Sway", "Yaw"} & set(dofs) else
-                     "strip theory at speed is the usual cause (its U²/ω² terms are not causal): use "
-                     "theory='2.5d-linear'")
+                     "the ordinary strip method's coefficients at speed fit no causal model: use theory='stf' or "
+                     "'2.5d-linear'" if theory == "strip" else "check the fit report (vessel.radiation.report)")
             warnings.warn(
                 f"the Cummins system of this vessel is unstable: an eigenvalue with real part {growth:.3g} 1/s > 0 "
                 f"({theory} radiation at U = {u:.3g} m/s, fit passivity margin {model.report.passivity_margin:.3g}); "
@@ -287,6 +297,10 @@ class VesselModel:
                 + self.stiffness)
 
 
+#: Bumped when what the cache holds for the same inputs changes (2: STF by speed operators).
+CACHE_LAYOUT = 2
+
+
 def _cache_key(hull, mass, u, theory, dofs, w, ww, beta, rho, g, fit_tol) -> str:
     import seakeep
 
@@ -296,7 +310,7 @@ def _cache_key(hull, mass, u, theory, dofs, w, ww, beta, rho, g, fit_tol) -> str
         h.update(np.asarray(s.y, float).tobytes())
         h.update(np.asarray(s.z, float).tobytes())
     h.update(np.asarray(mass.mass_matrix, float).tobytes())
-    h.update(json.dumps([seakeep.__version__, u, theory, list(dofs), rho, g, fit_tol]).encode())
+    h.update(json.dumps([seakeep.__version__, CACHE_LAYOUT, u, theory, list(dofs), rho, g, fit_tol]).encode())
     for a in (w, ww, beta):
         h.update(np.asarray(a, float).tobytes())
     return h.hexdigest()[:24]

@@ -31,18 +31,23 @@ def _cache(tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def vessels():
-    return {"2.5d-linear": default_vessel(forward_speed=U, theory="2.5d-linear")}
+    return {t: default_vessel(forward_speed=U, theory=t) for t in ("2.5d-linear", "stf")}
 
 
-def test_strip_theory_at_speed_gives_an_unstable_cummins_system():
-    """A finding, kept as a test: the default vessel's STF data at Fn 0.57, though its damping is
-    positive definite on the band, fits to a model whose Cummins system has eigenvalues with
-    positive real parts (STF's U²/ω² terms are not causal) — the build says so; the 2.5D model of
-    the same vessel is stable."""
-    with pytest.warns(UserWarning, match="unstable"):
-        v = default_vessel(forward_speed=U, theory="stf")
-    assert v.max_growth_rate() > 0
-    assert default_vessel(forward_speed=U, theory="2.5d-linear").max_growth_rate() < 0
+def test_strip_theory_at_speed_is_stable_only_through_its_speed_operators(vessels):
+    """A finding, kept as a test: fitted as they are, the default vessel's STF coefficients at
+    Fn 0.57 (damping positive definite on the band) give a Cummins system with growing roots;
+    built from the zero-speed kernels and STF's exact speed operators
+    (seakeep.retardation.strip_speed_model), the same vessel decays — as the 2.5D one does."""
+    from dataclasses import replace
+
+    from seakeep.retardation import fit_radiation
+
+    v = vessels["stf"]
+    assert v.max_growth_rate() < 0
+    assert vessels["2.5d-linear"].max_growth_rate() < 0
+    fitted = replace(v, radiation=fit_radiation(v.hydro, tol=0.9999, max_order=40))
+    assert fitted.max_growth_rate() > 0
 
 
 def test_spectra_have_the_stated_moments():
@@ -106,7 +111,7 @@ def _harmonic(ds, we, k, periods=10):
     return c[0] + 1j * c[1]
 
 
-@pytest.mark.parametrize("theory", ["2.5d-linear"])
+@pytest.mark.parametrize("theory", ["2.5d-linear", "stf"])
 def test_regular_head_waves_match_the_frequency_domain(vessels, theory):
     """Ten wave frequencies ω√(L/g) = 1.5 … 3.8 across the response: after the transient the
     heave and pitch amplitude and phase agree with seakeep.hydro.rao within 2 % and 3° — of
@@ -295,6 +300,26 @@ def test_batched_runs_equal_single_runs(vessels):
         scale = np.abs(one["position"].values).max(axis=0)
         np.testing.assert_allclose(many["position"].values[r], one["position"].values, atol=1e-12 * scale.max())
         np.testing.assert_allclose(many["wave_elevation"].values[r], one["wave_elevation"].values, atol=1e-12)
+
+
+def test_runs_on_a_local_dask_cluster_equal_the_runs_here(vessels):
+    """simulate_many through a Dask distributed executor (two worker processes, the vessel
+    pickled to them) gives the runs of this process to 1e-14 — the path for a user with a
+    cluster. The ``dask`` extra installs it, and ``test`` includes it, so CI runs this."""
+    import distributed
+
+    from seakeep.sim import simulate_many
+
+    v = vessels["2.5d-linear"]
+    sea = Sea.jonswap(hs=2.0, tp=10.0)
+    here = simulate_many(v, sea, seeds=[4, 5, 6, 7], duration=30.0, dt=0.05, n_components=60, batch=2)
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cl, \
+            distributed.Client(cl) as client:
+        there = simulate_many(v, sea, seeds=[4, 5, 6, 7], duration=30.0, dt=0.05, n_components=60, batch=2,
+                              executor=client.get_executor())
+    np.testing.assert_allclose(there["position"].values, here["position"].values, rtol=0, atol=1e-14)
+    np.testing.assert_array_equal(there["seed"].values, [4, 5, 6, 7])
+    assert np.abs(here["position"].values).max() > 0.01
 
 
 def test_motion_sickness_measures():
