@@ -239,7 +239,27 @@ def _cmd_fit(args) -> int:
 
 _SIM_KEYS = {"vessel": {"fn", "speed", "speed_kn", "theory", "dofs", "hull", "vcg", "course_keeping"},
              "sea": {"kind", "hs", "tp", "gamma", "direction_deg", "spreading", "amplitude", "omega"},
-             "run": {"duration", "dt", "seed", "n_components"}}
+             "run": {"duration", "dt", "seed", "n_components"},
+             "controller": {"kind", "deflection_deg"},
+             "outputs": {"points", "variables"}}
+
+
+def _config_controller(cfg, vessel, path):
+    """[controller] kind = "none" (tabs at rest) or "fixed" (every actuator input held at
+    deflection_deg); the feedback controllers (PID, LQR, MPC) are seakeep.envs'."""
+    import numpy as np
+
+    from seakeep.errors import InputError
+
+    kind = cfg.get("kind", "none")
+    if kind == "none":
+        return None
+    if kind != "fixed":
+        raise InputError(f"{path}: [controller] kind must be 'none' or 'fixed'; got {kind!r}.")
+    if not vessel.actuators:
+        raise InputError(f"{path}: [controller] kind = 'fixed' but the vessel has no actuators (no transom).")
+    cmd = [np.full(a.n_inputs, math.radians(float(cfg.get("deflection_deg", 0.0)))) for a in vessel.actuators]
+    return lambda state: cmd
 
 
 def _cmd_simulate(args) -> int:
@@ -297,15 +317,25 @@ def _cmd_simulate(args) -> int:
                           spreading=sea_c.get("spreading"))
     else:
         raise InputError(f"{args.config}: [sea] kind must be regular, jonswap or pierson_moskowitz; got {kind!r}.")
+    out_c = cfg.get("outputs", {})
+    points = None
+    if "points" in out_c:
+        points = {str(k): (float(v[0]), float(v[1])) for k, v in out_c["points"].items()}
     run = simulate(vessel, sea, duration=float(run_c.get("duration", 600.0)), dt=float(run_c.get("dt", 0.05)),
                    seed=int(run_c.get("seed", 1)), n_components=int(run_c.get("n_components", 200)),
+                   controller=_config_controller(cfg.get("controller", {}), vessel, args.config), points=points,
                    progress=not args.quiet)
+    if "variables" in out_c:
+        missing = sorted(set(out_c["variables"]) - set(run.data_vars))
+        if missing:
+            raise InputError(f"{args.config}: [outputs] variables {missing} are not in a run; it has "
+                             f"{sorted(run.data_vars)}.")
     name = "the built-in 40 m vessel" if hull is None else f"{hull.name} (L = {hull.length:.3g} m)"
     print(f"{args.config}: {name} at U = {u:.3g} m/s, {vessel.sources['radiation']} radiation, "
           f"{kind} sea; {run.sizes['time']} steps")
     _print_summary(run)
     if args.output:
-        run.to_netcdf(args.output)
+        (run[list(out_c["variables"])] if "variables" in out_c else run).to_netcdf(args.output)
         print(f"wrote {args.output}")
     return 0
 
@@ -546,7 +576,8 @@ def _parser() -> argparse.ArgumentParser:
                                    "vcg) in waves from a TOML configuration "
                                    "([vessel] fn|speed|speed_kn, theory, dofs, course_keeping; [sea] kind, hs, tp, gamma, "
                                    "direction_deg, spreading | amplitude, omega; [run] duration, dt, seed, "
-                                   "n_components) and print the summary (RMS, significant values, MSI).")
+                                   "n_components; [controller] kind none|fixed, deflection_deg; [outputs] "
+                                   "variables, points = {name = [x, y]}) and print the summary (RMS, significant values, MSI).")
     m.add_argument("config", help="TOML configuration")
     m.add_argument("-o", "--output", metavar="OUT.nc", help="write the run (NetCDF)")
     m.add_argument("--quiet", action="store_true", help="no progress bar")

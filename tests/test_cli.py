@@ -101,9 +101,23 @@ seed = 3
     assert "Heave" in res.stdout and "MSI" in res.stdout
     with xr.open_dataset(tmp_path / "run.nc") as run:
         assert run.attrs["seed"] == 3 and run.sizes["time"] == 2401
-    cfg.write_text(cfg.read_text().replace("hs = 1.5", "hs = 1.5\nheight = 2"))
+    # a fixed tab setting and chosen outputs: the tabs reach 5°, the file holds what was asked
+    base = cfg.read_text()
+    cfg.write_text(base + '\n[controller]\nkind = "fixed"\ndeflection_deg = 5.0\n\n[outputs]\n'
+                   'variables = ["position", "actuator", "vertical_acceleration"]\n'
+                   'points = { helm = [8.0, 0.0], bow = [16.0, 0.0] }\n')
+    res = _run("simulate", str(cfg), "-o", str(tmp_path / "tabs.nc"), env=env)
+    assert res.returncode == 0, res.stderr
+    with xr.open_dataset(tmp_path / "tabs.nc") as run:
+        assert set(run.data_vars) == {"position", "actuator", "vertical_acceleration"}
+        assert list(run["point"].values) == ["helm", "bow"] and float(run["point_x"][0]) == 8.0
+        np.testing.assert_allclose(run["actuator"].values[-1], np.radians(5.0), rtol=1e-9)
+    cfg.write_text(base.replace("hs = 1.5", "hs = 1.5\nheight = 2"))
     res = _run("simulate", str(cfg), env=env)
     assert res.returncode == 2 and "height" in res.stderr and "Traceback" not in res.stderr
+    cfg.write_text(base + '\n[controller]\nkind = "pid"\n')
+    res = _run("simulate", str(cfg), env=env)
+    assert res.returncode == 2 and "fixed" in res.stderr and "Traceback" not in res.stderr
 
 
 def test_simulate_takes_a_hull_file(tmp_path):
