@@ -31,6 +31,7 @@ from collections.abc import Iterable
 __all__ = [
     "SeakeepError",
     "InputError",
+    "LogFileError",
     "DimensionError",
     "UnknownOptionError",
     "HullGeometryError",
@@ -65,6 +66,11 @@ class HullGeometryError(InputError):
 
 class HullFileError(InputError):
     """A hull offsets file that cannot be read or does not follow the documented format."""
+
+
+class LogFileError(InputError):
+    """A run log that cannot be read: not MCAP, or not a seakeep run (truncated files are read up
+    to their last complete chunk, with a warning, not refused)."""
 
 
 class ComputationError(SeakeepError, RuntimeError):

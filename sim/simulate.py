@@ -186,7 +186,9 @@ def simulate(vessel, sea, *, duration: float, dt: float, seed: int | None = None
         ``controller(state) -> commands`` called every step (one array per actuator, radians),
         or None (actuators hold zero).
     recorders
-        Objects with ``record(dataset)`` called with the result (the logging sinks).
+        Logging sinks (:class:`~seakeep.sim.recorders.Recorder`, e.g.
+        :class:`~seakeep.sim.McapRecorder`): given the run's header, its columns in blocks and
+        its summary, and closed in any case.
     points
         {name: (x, y)} points [m] for vertical accelerations (default: bow at 0.4 L, origin).
     n_components
@@ -257,10 +259,38 @@ def simulate(vessel, sea, *, duration: float, dt: float, seed: int | None = None
                "forward_speed": vessel.forward_speed, "dt": float(dt), "memory": int(bool(memory)),
                "radiation_theory": vessel.sources.get("radiation", ""),
                "excitation_theory": vessel.sources.get("excitation", ""),
-               "seed": -1 if seed is None else int(seed)})
-    for r in recorders:
-        r.record(ds)
+               "seed": -1 if seed is None else int(seed), "n_samples": int(nt)})
+    if recorders:
+        _record(recorders, ds, seed=seed)
     return ds
+
+
+def _record(recorders, ds, *, seed, block: int = 2000):
+    """Hand a finished run to the sinks: header, column blocks of ``block`` samples, summary;
+    ``close`` on every sink whatever happens."""
+    import seakeep
+    from seakeep.sim.recorders.base import CHANNELS, RunHeader
+
+    attrs = {k: (v.item() if hasattr(v, "item") else v) for k, v in ds.attrs.items()}
+    header = RunHeader(dofs=tuple(ds["dof"].values.tolist()), actuator_inputs=tuple(ds["actuator_input"].values.tolist()),
+                       points={str(p): (float(x), float(y)) for p, x, y in
+                               zip(ds["point"].values, ds["point_x"].values, ds["point_y"].values)},
+                       dt=float(ds.attrs["dt"]), attrs=attrs,
+                       config={"seed": seed, "seakeep": seakeep.__version__, **attrs})
+    try:
+        for r in recorders:
+            r.start(header)
+        t = ds["time"].values
+        for k0 in range(0, t.size, block):
+            cols = {"time": t[k0:k0 + block]}
+            cols.update({c: ds[c].values[k0:k0 + block] for c in CHANNELS})
+            for r in recorders:
+                r.write(cols)
+        for r in recorders:
+            r.finish({"msi": ds["msi"].values, "msdv": ds["msdv"].values})
+    finally:
+        for r in recorders:
+            r.close()
 
 
 def _batch(vessel, realizations, duration, dt, memory):

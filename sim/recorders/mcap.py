@@ -1,0 +1,170 @@
+"""MCAP sink: a self-describing, chunked, compressed log of a run (Foxglove reads it).
+
+Topics, one per group, JSON messages with a JSON schema each (SI units and signs in the
+schemas' descriptions), ``log_time`` = ``publish_time`` = simulated time in ns:
+
+- ``/motions`` (``seakeep.Motions``): ``position``, ``velocity``, ``acceleration``, ``force`` —
+  objects keyed by DOF name;
+- ``/waves`` (``seakeep.Waves``): ``elevation`` at the vessel-frame origin;
+- ``/actuators`` (``seakeep.Actuators``): ``deflection`` keyed by actuator input;
+- ``/comfort`` (``seakeep.VerticalAcceleration``): ``vertical_acceleration`` keyed by point;
+- ``/vessel/pose`` (``foxglove.FrameTransform``): the vessel frame in the ``world`` frame
+  (heave as z; roll, pitch, yaw as a quaternion), for Foxglove's 3D panel.
+
+A metadata record ``seakeep.run`` holds the header (axes, dt, attributes) and the run's
+configuration as JSON strings, written before the first message; ``seakeep.summary`` (MSI,
+MSDV) at the end. Chunks are zstd-compressed (``chunk_size`` bytes of messages each) and the
+full indexes are kept. Floats are written by ``repr`` — exact for float64.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+
+from seakeep.sim.recorders.base import Recorder, RunHeader
+
+__all__ = ["McapRecorder", "TOPICS"]
+
+_NUM = {"type": "number"}
+
+#: topic → (schema name, the block columns it carries)
+TOPICS = {"/motions": ("seakeep.Motions", ("position", "velocity", "acceleration", "force")),
+          "/waves": ("seakeep.Waves", ("wave_elevation",)),
+          "/actuators": ("seakeep.Actuators", ("actuator",)),
+          "/comfort": ("seakeep.VerticalAcceleration", ("vertical_acceleration",)),
+          "/vessel/pose": ("foxglove.FrameTransform", ())}
+
+_DESCRIPTION = {
+    "position": "x per DOF: m (Surge, Sway, Heave) and rad (Roll, Pitch, Yaw); vessel frame x forward, y port, "
+                "z up; pitch positive bow down",
+    "velocity": "dx/dt per DOF: m/s and rad/s",
+    "acceleration": "d2x/dt2 per DOF: m/s^2 and rad/s^2",
+    "force": "wave and actuator force per DOF: N and N m",
+    "wave_elevation": "wave elevation at the vessel-frame origin: m, positive up",
+    "actuator": "actuator deflection per input: rad (trim tabs: positive trailing edge down)",
+    "vertical_acceleration": "vertical acceleration at named points of the hull: m/s^2, positive up",
+}
+_OUT = {"wave_elevation": "elevation"}
+
+
+def _schema(name, cols, keys):
+    props = {"time": {"type": "number", "description": "simulated time [s]"}}
+    for c in cols:
+        if keys[c] is None:
+            props[_OUT.get(c, c)] = {"type": "number", "description": _DESCRIPTION[c]}
+        else:
+            props[_OUT.get(c, c)] = {"type": "object", "description": _DESCRIPTION[c],
+                                     "properties": {k: _NUM for k in keys[c]}}
+    return {"title": name, "type": "object", "properties": props}
+
+
+def _frame_transform_schema():
+    vec = {"type": "object", "properties": {"x": _NUM, "y": _NUM, "z": _NUM}}
+    quat = {"type": "object", "properties": {"x": _NUM, "y": _NUM, "z": _NUM, "w": _NUM}}
+    stamp = {"type": "object", "properties": {"sec": {"type": "integer"}, "nsec": {"type": "integer"}}}
+    return {"title": "foxglove.FrameTransform", "type": "object",
+            "description": "the vessel frame (child) in the world frame (parent): heave as z, roll/pitch/yaw as "
+                           "rotation; world x along the course, z up (pitch positive bow down in seakeep's frame "
+                           "is a positive rotation about y)",
+            "properties": {"timestamp": stamp, "parent_frame_id": {"type": "string"},
+                           "child_frame_id": {"type": "string"}, "translation": vec, "rotation": quat}}
+
+
+def quaternion(roll, pitch, yaw):
+    """(x, y, z, w) of the rotation Rz(yaw) Ry(pitch) Rx(roll), arrays of any shape."""
+    cr, sr = np.cos(roll / 2), np.sin(roll / 2)
+    cp, sp = np.cos(pitch / 2), np.sin(pitch / 2)
+    cy, sy = np.cos(yaw / 2), np.sin(yaw / 2)
+    return (sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy, cr * cp * sy - sr * sp * cy,
+            cr * cp * cy + sr * sp * sy)
+
+
+class McapRecorder(Recorder):
+    """Write a run to an MCAP file at ``path`` (see the module notes for the topics).
+
+    Parameters
+    ----------
+    path
+        Output file (.mcap).
+    chunk_size
+        Bytes of messages per compressed chunk (default 256 kB: a killed run loses at most the
+        open chunk).
+    """
+
+    def __init__(self, path, *, chunk_size: int = 262144):
+        self.path = Path(path)
+        self.chunk_size = int(chunk_size)
+        self._writer = None
+        self._file = None
+
+    def start(self, header: RunHeader) -> None:
+        from mcap.writer import CompressionType, Writer
+
+        import seakeep
+
+        self._header = header
+        self._file = open(self.path, "wb")
+        self._writer = Writer(self._file, chunk_size=self.chunk_size, compression=CompressionType.ZSTD)
+        self._writer.start(profile="", library=f"seakeep {seakeep.__version__}")
+        keys = {"position": header.dofs, "velocity": header.dofs, "acceleration": header.dofs,
+                "force": header.dofs, "wave_elevation": None, "actuator": header.actuator_inputs,
+                "vertical_acceleration": tuple(header.points)}
+        self._keys = keys
+        self._channels = {}
+        for topic, (name, cols) in TOPICS.items():
+            if topic == "/actuators" and not header.actuator_inputs:
+                continue
+            schema = _frame_transform_schema() if topic == "/vessel/pose" else _schema(name, cols, keys)
+            sid = self._writer.register_schema(name=name, encoding="jsonschema", data=json.dumps(schema).encode())
+            self._channels[topic] = self._writer.register_channel(topic=topic, message_encoding="json",
+                                                                  schema_id=sid)
+        self._writer.add_metadata("seakeep.run", {
+            "header": json.dumps({"dofs": list(header.dofs), "actuator_inputs": list(header.actuator_inputs),
+                                  "points": {k: list(v) for k, v in header.points.items()}, "dt": header.dt}),
+            "attrs": json.dumps(header.attrs), "config": json.dumps(header.config),
+            "version": seakeep.__version__})
+
+    def write(self, block: dict) -> None:
+        t = np.asarray(block["time"], float)
+        ns = np.rint(t * 1e9).astype(np.int64)
+        cols = {c: np.asarray(block[c], float) for c in self._keys if c in block}
+        dofs = self._header.dofs
+        pose = None
+        if "/vessel/pose" in self._channels:
+            x = cols["position"]
+            get = {d: x[:, dofs.index(d)] if d in dofs else np.zeros(t.size) for d in
+                   ("Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw")}
+            pose = (get["Surge"], get["Sway"], get["Heave"]) + quaternion(get["Roll"], get["Pitch"], get["Yaw"])
+        add = self._writer.add_message
+        for i in range(t.size):
+            for topic, cid in self._channels.items():
+                if topic == "/vessel/pose":
+                    px, py, pz, qx, qy, qz, qw = (float(p[i]) for p in pose)
+                    msg = {"timestamp": {"sec": int(ns[i] // 1_000_000_000), "nsec": int(ns[i] % 1_000_000_000)},
+                           "parent_frame_id": "world", "child_frame_id": "vessel",
+                           "translation": {"x": px, "y": py, "z": pz},
+                           "rotation": {"x": qx, "y": qy, "z": qz, "w": qw}}
+                else:
+                    msg = {"time": float(t[i])}
+                    for c in TOPICS[topic][1]:
+                        k = self._keys[c]
+                        msg[_OUT.get(c, c)] = (float(cols[c][i]) if k is None else
+                                               dict(zip(k, map(float, cols[c][i]))))
+                add(cid, log_time=int(ns[i]), publish_time=int(ns[i]), data=json.dumps(msg).encode())
+
+    def finish(self, summary: dict) -> None:
+        self._writer.add_metadata("seakeep.summary", {k: json.dumps([None if not math.isfinite(x) else x
+                                                                     for x in map(float, np.ravel(v))])
+                                                      for k, v in summary.items()})
+
+    def close(self) -> None:
+        if self._writer is not None:
+            try:
+                self._writer.finish()
+            finally:
+                self._file.close()
+                self._writer = None
