@@ -217,35 +217,54 @@ def simulate(vessel, sea, *, duration: float, dt: float, seed: int | None = None
     n_act = sum(a.n_inputs for a in vessel.actuators)
     act = np.zeros((nt, n_act))
     t = np.arange(nt) * dt
-    if controller is None:
-        # open loop (actuators at rest): the forcing is known in advance, so the recursion is one
-        # matrix–vector product a step (see simulate_many for many runs at once)
-        pos, vel, acc, force, _ = (a[0] for a in _open_loop(sim, t[None], progress=progress))
-    else:
-        pos, vel, acc, force = (np.zeros((nt, n)) for _ in range(4))
-        st = sim.state
-        bar = _bar(progress, nt)
-        for k in range(nt):
-            pos[k], vel[k], acc[k], force[k] = st["position"], st["velocity"], st["acceleration"], st["force"]
-            if n_act:
-                act[k] = np.concatenate(st["actuators"])
-            if k == nt - 1:
-                break
-            st = sim.step(controller(st))
-            if bar is not None:
-                bar.update()
-        if bar is not None:
-            bar.close()
-    eta = realization.elevation(t) if realization is not None else np.zeros(nt)
     pts = points if points is not None else {"bow": (0.4 * vessel.length, 0.0), "origin": (0.0, 0.0)}
-    vacc = np.stack([point_vertical(acc, vessel.dofs, p) for p in pts.values()], axis=1)
     names = [nm for a in vessel.actuators for nm in a.names]
-    from seakeep.sim.comfort import msdv, msi
+    attrs = {"units": "SI: m and rad, m/s and rad/s, m/s^2 and rad/s^2, N and N m; actuator deflections in rad",
+             "frame": "seakeep vessel frame: x forward, y to port, z up; pitch positive bow down",
+             "forward_speed": vessel.forward_speed, "dt": float(dt), "memory": int(bool(memory)),
+             "radiation_theory": vessel.sources.get("radiation", ""),
+             "excitation_theory": vessel.sources.get("excitation", ""),
+             "seed": -1 if seed is None else int(seed), "n_samples": int(nt)}
+    log = _Log(recorders, vessel, realization, pts, names, attrs, sea=sea, duration=duration,
+               n_components=n_components)
+    try:
+        if controller is None:
+            # open loop (actuators at rest): the forcing is known in advance, so the recursion is one
+            # matrix–vector product a step (see simulate_many for many runs at once)
+            pos, vel, acc, force, _ = (a[0] for a in _open_loop(sim, t[None], progress=progress))
+            log.columns(t, pos, vel, acc, force, act, 0, nt)
+        else:
+            pos, vel, acc, force = (np.zeros((nt, n)) for _ in range(4))
+            st = sim.state
+            bar = _bar(progress, nt)
+            done = 0
+            for k in range(nt):
+                pos[k], vel[k], acc[k], force[k] = st["position"], st["velocity"], st["acceleration"], st["force"]
+                if n_act:
+                    act[k] = np.concatenate(st["actuators"])
+                if k + 1 - done >= log.block:  # hand a block to the sinks while the run goes on
+                    log.columns(t, pos, vel, acc, force, act, done, k + 1)
+                    done = k + 1
+                if k == nt - 1:
+                    break
+                st = sim.step(controller(st))
+                if bar is not None:
+                    bar.update()
+            if bar is not None:
+                bar.close()
+            log.columns(t, pos, vel, acc, force, act, done, nt)
+        eta = realization.elevation(t) if realization is not None else np.zeros(nt)
+        vacc = np.stack([point_vertical(acc, vessel.dofs, p) for p in pts.values()], axis=1)
+        from seakeep.sim.comfort import msdv, msi
 
-    skip = int(round(min(0.1 * duration, 60.0) / dt))  # leave the start-up transient out of the measures
-    msi_p = [msi(vacc[skip:, j], dt) for j in range(vacc.shape[1])] if nt - skip >= 8 else [math.nan] * vacc.shape[1]
-    msdv_p = [msdv(vacc[skip:, j], dt) for j in range(vacc.shape[1])] if nt - skip >= 8 else [math.nan] * vacc.shape[1]
-    ds = xr.Dataset(
+        skip = int(round(min(0.1 * duration, 60.0) / dt))  # leave the start-up transient out of the measures
+        ok = nt - skip >= 8
+        msi_p = [msi(vacc[skip:, j], dt) if ok else math.nan for j in range(vacc.shape[1])]
+        msdv_p = [msdv(vacc[skip:, j], dt) if ok else math.nan for j in range(vacc.shape[1])]
+        log.finish({"msi": np.array(msi_p), "msdv": np.array(msdv_p)})
+    finally:
+        log.close()
+    return xr.Dataset(
         {"position": (("time", "dof"), pos), "velocity": (("time", "dof"), vel),
          "acceleration": (("time", "dof"), acc), "force": (("time", "dof"), force),
          "wave_elevation": (("time",), eta), "actuator": (("time", "actuator_input"), act),
@@ -254,42 +273,55 @@ def simulate(vessel, sea, *, duration: float, dt: float, seed: int | None = None
         coords={"time": t, "dof": list(vessel.dofs), "actuator_input": names, "point": list(pts),
                 "point_x": ("point", [float(p[0]) for p in pts.values()]),
                 "point_y": ("point", [float(p[1]) for p in pts.values()])},
-        attrs={"units": "SI: m and rad, m/s and rad/s, m/s^2 and rad/s^2, N and N m; actuator deflections in rad",
-               "frame": "seakeep vessel frame: x forward, y to port, z up; pitch positive bow down",
-               "forward_speed": vessel.forward_speed, "dt": float(dt), "memory": int(bool(memory)),
-               "radiation_theory": vessel.sources.get("radiation", ""),
-               "excitation_theory": vessel.sources.get("excitation", ""),
-               "seed": -1 if seed is None else int(seed), "n_samples": int(nt)})
-    if recorders:
-        _record(recorders, ds, seed=seed)
-    return ds
+        attrs=attrs)
 
 
-def _record(recorders, ds, *, seed, block: int = 2000):
-    """Hand a finished run to the sinks: header, column blocks of ``block`` samples, summary;
-    ``close`` on every sink whatever happens."""
-    import seakeep
-    from seakeep.sim.recorders.base import CHANNELS, RunHeader
+class _Log:
+    """The run's side of the recorder interface: the header at the start, column blocks (with
+    the derived wave elevation and point accelerations) as the run goes, the summary, ``close``
+    (whatever happens)."""
 
-    attrs = {k: (v.item() if hasattr(v, "item") else v) for k, v in ds.attrs.items()}
-    header = RunHeader(dofs=tuple(ds["dof"].values.tolist()), actuator_inputs=tuple(ds["actuator_input"].values.tolist()),
-                       points={str(p): (float(x), float(y)) for p, x, y in
-                               zip(ds["point"].values, ds["point_x"].values, ds["point_y"].values)},
-                       dt=float(ds.attrs["dt"]), attrs=attrs,
-                       config={"seed": seed, "seakeep": seakeep.__version__, **attrs})
-    try:
-        for r in recorders:
+    block = 2000
+
+    def __init__(self, recorders, vessel, realization, points, names, attrs, *, sea, duration, n_components):
+        self.recorders = tuple(recorders)
+        self.vessel, self.realization, self.points = vessel, realization, points
+        self._started = []
+        if not self.recorders:
+            return
+        import dataclasses
+
+        import seakeep
+        from seakeep.sim.recorders.base import RunHeader
+
+        sea_d = None if sea is None else {k: (None if isinstance(v, float) and not math.isfinite(v) else v)
+                                         for k, v in dataclasses.asdict(sea).items()}
+        config = {"seakeep": seakeep.__version__, "vessel": dict(vessel.build_args), "sea": sea_d,
+                  "duration": float(duration), "n_components": int(n_components), **attrs}
+        header = RunHeader(dofs=tuple(vessel.dofs), actuator_inputs=tuple(names),
+                           points={k: (float(v[0]), float(v[1])) for k, v in points.items()}, dt=attrs["dt"],
+                           attrs=attrs, config=config)
+        for r in self.recorders:
             r.start(header)
-        t = ds["time"].values
-        for k0 in range(0, t.size, block):
-            cols = {"time": t[k0:k0 + block]}
-            cols.update({c: ds[c].values[k0:k0 + block] for c in CHANNELS})
-            for r in recorders:
-                r.write(cols)
-        for r in recorders:
-            r.finish({"msi": ds["msi"].values, "msdv": ds["msdv"].values})
-    finally:
-        for r in recorders:
+            self._started.append(r)
+
+    def columns(self, t, pos, vel, acc, force, act, k0, k1):
+        if not self.recorders or k1 <= k0:
+            return
+        sl = slice(k0, k1)
+        eta = self.realization.elevation(t[sl]) if self.realization is not None else np.zeros(k1 - k0)
+        vacc = np.stack([point_vertical(acc[sl], self.vessel.dofs, p) for p in self.points.values()], axis=1)
+        block = {"time": t[sl], "position": pos[sl], "velocity": vel[sl], "acceleration": acc[sl],
+                 "force": force[sl], "wave_elevation": eta, "actuator": act[sl], "vertical_acceleration": vacc}
+        for r in self.recorders:
+            r.write(block)
+
+    def finish(self, summary):
+        for r in self._started:
+            r.finish(summary)
+
+    def close(self):
+        for r in self._started:
             r.close()
 
 

@@ -72,6 +72,10 @@ class VesselModel:
         stiffness is in ``stiffness``).
     sources
         Which theory gave the radiation and which the excitation.
+    length, hull
+        Hull length [m] and the :class:`~seakeep.hydro.Hull` (for the logs' 3D mesh).
+    build_args
+        How the vessel was built (JSON-ready), written into run logs so a replay can rebuild it.
     """
 
     dofs: tuple
@@ -86,6 +90,8 @@ class VesselModel:
     sources: dict = field(default_factory=dict)
     course_damping: np.ndarray | None = None
     length: float = math.nan
+    hull: Hull | None = field(default=None, repr=False)
+    build_args: dict = field(default_factory=dict, repr=False)
 
     @classmethod
     def build(cls, hull: Hull, *, mass: MassProperties, forward_speed: float, theory: str = "2.5d-linear",
@@ -190,7 +196,11 @@ class VesselModel:
                           f"{min(np.nanmin(np.diag(model.report.r2_added_mass)), np.nanmin(np.diag(model.report.r2_damping))):.4f}"}
         vessel = cls(dofs=dofs, forward_speed=u, mass_matrix=mm, stiffness=c, radiation=model, hydro=ds,
                      mass_properties=mass, actuators=tuple(actuators), roll_damping=float(roll_damping),
-                     sources=sources, length=float(hull.length), course_damping=cdamp)
+                     sources=sources, length=float(hull.length), course_damping=cdamp, hull=hull,
+                     build_args={"kind": "build", "hull": hull.name, "forward_speed": u, "theory": theory,
+                                 "dofs": list(dofs), "headings": [float(b) for b in beta],
+                                 "roll_damping": float(roll_damping), "course_keeping": course_keeping,
+                                 "fit_tol": fit_tol})
         if course_keeping is not None:
             sources["course_keeping"] = f"sway and yaw springs and dampers, period {float(course_keeping):g} s, 0.7 critical"
         growth = vessel.max_growth_rate()
@@ -333,6 +343,11 @@ def default_vessel(*, forward_speed: float, theory: str = "2.5d-linear", dofs=("
     hull = Hull.default(scale=DEFAULT_SCALE)
     mass = default_mass_properties(scale=DEFAULT_SCALE)
     acts = (default_trim_tabs(hull),) if tabs else ()
-    return VesselModel.build(hull, mass=mass, forward_speed=forward_speed, theory=theory, dofs=dofs,
-                             headings=headings, actuators=acts, course_keeping=course_keeping, cache=cache,
-                             progress=progress)
+    v = VesselModel.build(hull, mass=mass, forward_speed=forward_speed, theory=theory, dofs=dofs,
+                          headings=headings, actuators=acts, course_keeping=course_keeping, cache=cache,
+                          progress=progress)
+    from dataclasses import replace
+
+    return replace(v, build_args={"kind": "default_vessel", "forward_speed": float(forward_speed), "theory": theory,
+                                  "dofs": list(dofs), "headings": [float(b) for b in headings], "tabs": bool(tabs),
+                                  "course_keeping": course_keeping})

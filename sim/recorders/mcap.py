@@ -14,7 +14,8 @@ schemas' descriptions), ``log_time`` = ``publish_time`` = simulated time in ns:
 A metadata record ``seakeep.run`` holds the header (axes, dt, attributes) and the run's
 configuration as JSON strings, written before the first message; ``seakeep.summary`` (MSI,
 MSDV) at the end. Chunks are zstd-compressed (``chunk_size`` bytes of messages each) and the
-full indexes are kept. Floats are written by ``repr`` — exact for float64.
+full indexes are kept (:mod:`seakeep.sim.recorders.mcapio`, the writer). Floats are written by
+``repr`` — exact for float64.
 """
 
 from __future__ import annotations
@@ -83,6 +84,31 @@ def quaternion(roll, pitch, yaw):
             cr * cp * cy + sr * sp * sy)
 
 
+def _reprs(a: np.ndarray) -> list:
+    """The floats of ``a`` as exact JSON numbers (repr), non-finite ones as null."""
+    out = list(map(float.__repr__, a.ravel().tolist()))
+    if not np.isfinite(a).all():
+        for i in np.flatnonzero(~np.isfinite(a.ravel())):
+            out[i] = "null"
+    return out
+
+
+def _template(topic: str, cols, keys) -> str:
+    """The JSON text of one message of ``topic`` with %s for each float, in column order."""
+    parts = ['"time":%s']
+    for c in cols:
+        name = _OUT.get(c, c)
+        if keys[c] is None:
+            parts.append(f'"{name}":%s')
+        else:
+            parts.append(f'"{name}":{{' + ",".join(f'{json.dumps(k)}:%s' for k in keys[c]) + "}")
+    return "{" + ",".join(parts) + "}"
+
+
+_POSE = ('{"timestamp":{"sec":%d,"nsec":%d},"parent_frame_id":"world","child_frame_id":"vessel",'
+         '"translation":{"x":%s,"y":%s,"z":%s},"rotation":{"x":%s,"y":%s,"z":%s,"w":%s}}')
+
+
 class McapRecorder(Recorder):
     """Write a run to an MCAP file at ``path`` (see the module notes for the topics).
 
@@ -91,38 +117,34 @@ class McapRecorder(Recorder):
     path
         Output file (.mcap).
     chunk_size
-        Bytes of messages per compressed chunk (default 256 kB: a killed run loses at most the
-        open chunk).
+        Uncompressed bytes of messages per chunk (default 1 MiB): each full chunk is compressed
+        and written at once, so a killed run loses at most the chunk it was filling.
     """
 
-    def __init__(self, path, *, chunk_size: int = 262144):
+    def __init__(self, path, *, chunk_size: int = 1 << 20):
         self.path = Path(path)
         self.chunk_size = int(chunk_size)
-        self._writer = None
         self._file = None
 
     def start(self, header: RunHeader) -> None:
-        from mcap.writer import CompressionType, Writer
-
         import seakeep
+        from seakeep.sim.recorders.mcapio import McapFile
 
         self._header = header
-        self._file = open(self.path, "wb")
-        self._writer = Writer(self._file, chunk_size=self.chunk_size, compression=CompressionType.ZSTD)
-        self._writer.start(profile="", library=f"seakeep {seakeep.__version__}")
+        self._file = McapFile(self.path, library=f"seakeep {seakeep.__version__}", chunk_size=self.chunk_size)
         keys = {"position": header.dofs, "velocity": header.dofs, "acceleration": header.dofs,
                 "force": header.dofs, "wave_elevation": None, "actuator": header.actuator_inputs,
                 "vertical_acceleration": tuple(header.points)}
         self._keys = keys
-        self._channels = {}
+        self._channels, self._templates = {}, {}
         for topic, (name, cols) in TOPICS.items():
             if topic == "/actuators" and not header.actuator_inputs:
                 continue
             schema = _frame_transform_schema() if topic == "/vessel/pose" else _schema(name, cols, keys)
-            sid = self._writer.register_schema(name=name, encoding="jsonschema", data=json.dumps(schema).encode())
-            self._channels[topic] = self._writer.register_channel(topic=topic, message_encoding="json",
-                                                                  schema_id=sid)
-        self._writer.add_metadata("seakeep.run", {
+            sid = self._file.schema(name, json.dumps(schema).encode())
+            self._channels[topic] = self._file.channel(topic, sid)
+            self._templates[topic] = _POSE if topic == "/vessel/pose" else _template(topic, cols, keys)
+        self._file.metadata("seakeep.run", {
             "header": json.dumps({"dofs": list(header.dofs), "actuator_inputs": list(header.actuator_inputs),
                                   "points": {k: list(v) for k, v in header.points.items()}, "dt": header.dt}),
             "attrs": json.dumps(header.attrs), "config": json.dumps(header.config),
@@ -130,41 +152,42 @@ class McapRecorder(Recorder):
 
     def write(self, block: dict) -> None:
         t = np.asarray(block["time"], float)
+        k = t.size
         ns = np.rint(t * 1e9).astype(np.int64)
-        cols = {c: np.asarray(block[c], float) for c in self._keys if c in block}
         dofs = self._header.dofs
-        pose = None
-        if "/vessel/pose" in self._channels:
-            x = cols["position"]
-            get = {d: x[:, dofs.index(d)] if d in dofs else np.zeros(t.size) for d in
-                   ("Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw")}
-            pose = (get["Surge"], get["Sway"], get["Heave"]) + quaternion(get["Roll"], get["Pitch"], get["Yaw"])
-        add = self._writer.add_message
-        for i in range(t.size):
-            for topic, cid in self._channels.items():
-                if topic == "/vessel/pose":
-                    px, py, pz, qx, qy, qz, qw = (float(p[i]) for p in pose)
-                    msg = {"timestamp": {"sec": int(ns[i] // 1_000_000_000), "nsec": int(ns[i] % 1_000_000_000)},
-                           "parent_frame_id": "world", "child_frame_id": "vessel",
-                           "translation": {"x": px, "y": py, "z": pz},
-                           "rotation": {"x": qx, "y": qy, "z": qz, "w": qw}}
-                else:
-                    msg = {"time": float(t[i])}
-                    for c in TOPICS[topic][1]:
-                        k = self._keys[c]
-                        msg[_OUT.get(c, c)] = (float(cols[c][i]) if k is None else
-                                               dict(zip(k, map(float, cols[c][i]))))
-                add(cid, log_time=int(ns[i]), publish_time=int(ns[i]), data=json.dumps(msg).encode())
+        per_topic = []
+        for topic, cid in self._channels.items():
+            if topic == "/vessel/pose":
+                x = np.asarray(block["position"], float)
+                get = {d: x[:, dofs.index(d)] if d in dofs else np.zeros(k) for d in
+                       ("Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw")}
+                vals = np.column_stack((get["Surge"], get["Sway"], get["Heave"])
+                                       + quaternion(get["Roll"], get["Pitch"], get["Yaw"]))
+                strs = _reprs(vals)
+                w = vals.shape[1]
+                sec, nsec = (ns // 1_000_000_000).tolist(), (ns % 1_000_000_000).tolist()
+                tmpl = self._templates[topic]
+                per_topic.append([(tmpl % (sec[i], nsec[i], *strs[i * w:(i + 1) * w])).encode() for i in range(k)])
+                continue
+            cols = [t[:, None]] + [np.asarray(block[c], float).reshape(k, -1) for c in TOPICS[topic][1]]
+            vals = np.concatenate(cols, axis=1)
+            strs = _reprs(vals)
+            w = vals.shape[1]
+            tmpl = self._templates[topic]
+            per_topic.append([(tmpl % tuple(strs[i * w:(i + 1) * w])).encode() for i in range(k)])
+        # sample by sample, every topic: the file is in time order
+        nch = len(per_topic)
+        ids = np.tile(np.array(list(self._channels.values()), np.uint16), k)
+        times = np.repeat(ns, nch)
+        payloads = [m for row in zip(*per_topic) for m in row]
+        self._file.messages(ids, times, payloads)
 
     def finish(self, summary: dict) -> None:
-        self._writer.add_metadata("seakeep.summary", {k: json.dumps([None if not math.isfinite(x) else x
-                                                                     for x in map(float, np.ravel(v))])
-                                                      for k, v in summary.items()})
+        self._file.metadata("seakeep.summary", {k: json.dumps([None if not math.isfinite(x) else x
+                                                               for x in map(float, np.ravel(v))])
+                                                for k, v in summary.items()})
 
     def close(self) -> None:
-        if self._writer is not None:
-            try:
-                self._writer.finish()
-            finally:
-                self._file.close()
-                self._writer = None
+        if self._file is not None:
+            self._file.close()
+            self._file = None

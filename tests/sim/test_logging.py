@@ -91,3 +91,67 @@ def test_files_that_are_not_run_logs_are_refused_clearly(tmp_path):
     with pytest.raises(LogFileError, match="not an MCAP file"):
         read_log(junk)
     assert issubclass(LogFileError, ValueError)
+
+
+def test_foxgloves_reader_reads_the_file(logged):
+    """@mcap/core (the reader Foxglove uses, installed from the npm registry by `npm ci`) finds
+    the same schemas, channels, counts and time order, and parses the payloads as JSON."""
+    import shutil
+    import subprocess
+    from pathlib import Path
+
+    run, path = logged
+    js = Path(__file__).parent / "js"
+    if not (js / "node_modules" / "@mcap" / "core").exists():
+        subprocess.run([shutil.which("npm") or "npm", "ci", "--prefix", str(js), "--no-audit", "--no-fund"],
+                       check=True, capture_output=True, timeout=300)
+    out = subprocess.run(["node", str(js / "check_mcap.mjs"), str(path)], capture_output=True, text=True, timeout=120)
+    assert out.returncode == 0, out.stdout + out.stderr
+    rep = json.loads(out.stdout)
+    n = run.sizes["time"]
+    assert rep["messageCounts"] == {t: n for t in ("/motions", "/waves", "/actuators", "/comfort", "/vessel/pose")}
+    assert all(rep["timeOrdered"].values()) and rep["chunkCompressions"] == ["zstd"] and rep["chunkCount"] > 1
+    assert {s["name"] for s in rep["schemas"]} >= {"seakeep.Motions", "foxglove.FrameTransform"}
+    assert rep["metadata"] == ["seakeep.run", "seakeep.summary"]
+    assert int(rep["lastLogTime"]) == int(round(run["time"].values[-1] * 1e9))
+    first = rep["sample"]["/motions"][0]
+    assert first["position"]["Heave"] == run["position"].values[0, 0]
+
+
+_KILLED = """
+import math, sys, numpy as np
+from seakeep.sim import McapRecorder, Sea, default_vessel, simulate
+v = default_vessel(forward_speed=0.57 * math.sqrt(9.81 * 40.0))
+print("start", flush=True)
+simulate(v, Sea.jonswap(hs=2.0, tp=10.0), duration=3600.0, dt=0.05, seed=7, controller=lambda s: [np.radians([4.0, 6.0])],
+         recorders=[McapRecorder(sys.argv[1], chunk_size=16384)])
+"""
+
+
+def test_a_killed_run_keeps_its_complete_chunks(logged, tmp_path):
+    """A controlled run killed with SIGKILL mid-way: every complete chunk is recovered, the loss
+    is reported, and what is recovered is the run's beginning, exactly."""
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    run, _ = logged  # the same vessel, sea, seed and controller: its first 30 s are the reference
+    path = tmp_path / "killed.mcap"
+    proc = subprocess.Popen([sys.executable, "-c", _KILLED, str(path)], stdout=subprocess.PIPE, text=True,
+                            env=dict(os.environ))
+    try:
+        assert proc.stdout.readline().strip() == "start"
+        deadline = time.monotonic() + 120
+        while (not path.exists() or path.stat().st_size < 400_000) and time.monotonic() < deadline:
+            time.sleep(0.05)
+    finally:
+        proc.send_signal(signal.SIGKILL)
+        proc.wait(timeout=30)
+    assert proc.returncode == -signal.SIGKILL
+    with pytest.warns(SeakeepWarning, match=r"recovered \d+ of 72001 samples"):
+        back = read_log(path)
+    n = back.sizes["time"]
+    assert n > run.sizes["time"]  # more than 30 s were written before the kill
+    np.testing.assert_array_equal(back["position"].values[: run.sizes["time"]], run["position"].values)
