@@ -365,6 +365,61 @@ class Hull:
         """True if the aftmost station has breadth (a transom stern) rather than closing."""
         return not self.sections[0].degenerate
 
+    def mesh(self, *, n_points: int = 16) -> tuple:
+        """A closed triangle mesh of the hull up to its deck, for drawing (vessel frame).
+
+        Each half-section is resampled to ``n_points`` points evenly in arc length and mirrored
+        to starboard; neighbouring stations are joined by quads (two triangles), the deck closes
+        the top and the end sections (a transom, a blunt bow) are capped. Triangles wind
+        counter-clockwise seen from outside (the normals point out of the hull).
+
+        Returns
+        -------
+        vertices : numpy.ndarray
+            (V, 3) [m].
+        triangles : numpy.ndarray
+            (F, 3) vertex indices.
+        """
+        m = int(n_points)
+        if m < 2:
+            raise InputError(f"n_points must be >= 2; got {n_points!r}.")
+        rows = []
+        for sec in self.sections:
+            y, z = np.asarray(sec.y, float), np.asarray(sec.z, float)
+            arc = np.concatenate([[0.0], np.cumsum(np.hypot(np.diff(y), np.diff(z)))])
+            u = np.linspace(0.0, arc[-1], m) if arc[-1] > 0 else np.zeros(m)
+            yy = np.interp(u, arc, y) if arc[-1] > 0 else np.full(m, y[0])
+            zz = np.interp(u, arc, z) if arc[-1] > 0 else np.full(m, z[0])
+            rows.append((sec.x, yy, zz))
+        ns = len(rows)
+        port = np.array([[(x, yj, zj) for yj, zj in zip(yy, zz)] for x, yy, zz in rows])  # (S, m, 3)
+        stbd = port * np.array([1.0, -1.0, 1.0])
+        verts = np.concatenate([port.reshape(-1, 3), stbd.reshape(-1, 3)])
+        off = ns * m
+
+        def p(i, j):
+            return i * m + j
+
+        tris = []
+        for i in range(ns - 1):
+            for j in range(m - 1):
+                a, b, c, d = p(i, j), p(i + 1, j), p(i + 1, j + 1), p(i, j + 1)
+                tris += [(a, b, c), (a, c, d)]  # port side
+                tris += [(off + a, off + c, off + b), (off + a, off + d, off + c)]  # starboard, mirrored
+            top_p, top_p1 = p(i, m - 1), p(i + 1, m - 1)
+            tris += [(top_p, top_p1, off + top_p1), (top_p, off + top_p1, off + top_p)]  # deck
+            bot_p, bot_p1 = p(i, 0), p(i + 1, 0)
+            tris += [(bot_p, off + bot_p1, bot_p1), (bot_p, off + bot_p, off + bot_p1)]  # keel line (zero width)
+        for i, sign in ((0, 1), (ns - 1, -1)):  # end caps across the centreline
+            for j in range(m - 1):
+                a, b, c, d = p(i, j), p(i, j + 1), off + p(i, j + 1), off + p(i, j)
+                tris += [(a, b, c), (a, c, d)] if sign > 0 else [(a, c, b), (a, d, c)]
+        tri = np.array(tris, dtype=np.int64)
+        v0, v1, v2 = verts[tri[:, 0]], verts[tri[:, 1]], verts[tri[:, 2]]
+        if np.einsum("ij,ij->i", v0, np.cross(v1, v2)).sum() < 0:  # wind outwards
+            tri = tri[:, ::-1].copy()
+        return verts, tri
+
     @cached_property
     def calm(self) -> WettedHull:
         """The wetted hull at zero heave and pitch in calm water."""

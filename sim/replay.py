@@ -27,8 +27,13 @@ _MAGIC = b"\x89MCAP0\r\n"
 def read_log(path) -> xr.Dataset:
     """The run logged in the MCAP file ``path`` as an xarray Dataset (the variables and
     coordinates of :func:`~seakeep.sim.simulate`; float64 values exact)."""
+    import struct
+
+    import zstandard
     from mcap.exceptions import McapError
     from mcap.reader import NonSeekingReader
+
+    damaged = (McapError, EOFError, ValueError, OSError, KeyError, struct.error, zstandard.ZstdError)
 
     path = Path(path)
     with open(path, "rb") as f:
@@ -42,7 +47,7 @@ def read_log(path) -> xr.Dataset:
         try:
             for rec in reader.iter_metadata():
                 meta[rec.name] = dict(rec.metadata)
-        except (McapError, EOFError, ValueError, OSError):
+        except damaged:
             complete = False
         f.seek(0)
         reader = NonSeekingReader(f, validate_crcs=True)
@@ -50,7 +55,7 @@ def read_log(path) -> xr.Dataset:
             for _, channel, message in reader.iter_messages(log_time_order=False):
                 if channel.topic in rows and channel.topic != "/vessel/pose":
                     rows[channel.topic].append(json.loads(message.data))
-        except (McapError, EOFError, ValueError, OSError, KeyError):
+        except damaged:
             complete = False
     if "seakeep.run" not in meta:
         raise LogFileError(f"{path}: an MCAP file without the seakeep.run metadata record — not a seakeep run log, "

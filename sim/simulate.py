@@ -209,8 +209,16 @@ def simulate(vessel, sea, *, duration: float, dt: float, seed: int | None = None
     """
     if not (math.isfinite(duration) and duration > 0):
         raise InputError(f"duration must be > 0 s; got {duration!r}.")
+    notes = []
     if realization is None and sea is not None:
-        realization = _realize(vessel, sea, rng=rng, seed=seed, n_components=n_components)
+        import warnings
+
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            realization = _realize(vessel, sea, rng=rng, seed=seed, n_components=n_components)
+        for w in caught:  # said again to the caller, and kept for the logs
+            notes.append(str(w.message))
+            warnings.warn(w.message, w.category, stacklevel=2)
     sim = Simulator(vessel, realization, dt, memory=memory)
     nt = int(round(duration / dt)) + 1
     n = len(vessel.dofs)
@@ -226,7 +234,7 @@ def simulate(vessel, sea, *, duration: float, dt: float, seed: int | None = None
              "excitation_theory": vessel.sources.get("excitation", ""),
              "seed": -1 if seed is None else int(seed), "n_samples": int(nt)}
     log = _Log(recorders, vessel, realization, pts, names, attrs, sea=sea, duration=duration,
-               n_components=n_components)
+               n_components=n_components, notes=tuple(notes))
     try:
         if controller is None:
             # open loop (actuators at rest): the forcing is known in advance, so the recursion is one
@@ -283,7 +291,8 @@ class _Log:
 
     block = 2000
 
-    def __init__(self, recorders, vessel, realization, points, names, attrs, *, sea, duration, n_components):
+    def __init__(self, recorders, vessel, realization, points, names, attrs, *, sea, duration, n_components,
+                 notes=()):
         self.recorders = tuple(recorders)
         self.vessel, self.realization, self.points = vessel, realization, points
         self._started = []
@@ -300,7 +309,8 @@ class _Log:
                   "duration": float(duration), "n_components": int(n_components), **attrs}
         header = RunHeader(dofs=tuple(vessel.dofs), actuator_inputs=tuple(names),
                            points={k: (float(v[0]), float(v[1])) for k, v in points.items()}, dt=attrs["dt"],
-                           attrs=attrs, config=config)
+                           attrs=attrs, config=config, notes=notes,
+                           mesh=vessel.hull.mesh() if vessel.hull is not None else None)
         for r in self.recorders:
             r.start(header)
             self._started.append(r)

@@ -31,7 +31,9 @@ class RunHeader:
 
     ``dofs``, ``actuator_inputs``, ``points`` ({name: (x, y)} [m]) name the columns' axes;
     ``dt`` [s]; ``attrs`` the run's attributes (as :func:`~seakeep.sim.simulate` sets them);
-    ``config`` a JSON-serialisable description of the run (vessel, sea, seed, package version).
+    ``config`` a JSON-serialisable description of the run (vessel, sea, seed, package version);
+    ``mesh`` the hull's (vertices (V, 3) [m], triangles (F, 3)) in the vessel frame, or None;
+    ``notes`` the warnings raised while the run was set up.
     """
 
     dofs: tuple
@@ -40,6 +42,8 @@ class RunHeader:
     dt: float
     attrs: dict = field(default_factory=dict)
     config: dict = field(default_factory=dict)
+    mesh: tuple | None = None
+    notes: tuple = ()
 
 
 class Recorder:

@@ -9,7 +9,9 @@ schemas' descriptions), ``log_time`` = ``publish_time`` = simulated time in ns:
 - ``/actuators`` (``seakeep.Actuators``): ``deflection`` keyed by actuator input;
 - ``/comfort`` (``seakeep.VerticalAcceleration``): ``vertical_acceleration`` keyed by point;
 - ``/vessel/pose`` (``foxglove.FrameTransform``): the vessel frame in the ``world`` frame
-  (heave as z; roll, pitch, yaw as a quaternion), for Foxglove's 3D panel.
+  (heave as z; roll, pitch, yaw as a quaternion), for Foxglove's 3D panel;
+- ``/vessel/hull`` (``foxglove.SceneUpdate``, once): the hull mesh, frame-locked to the vessel;
+- ``/log`` (``foxglove.Log``): the run's setup and the warnings raised setting it up.
 
 A metadata record ``seakeep.run`` holds the header (axes, dt, attributes) and the run's
 configuration as JSON strings, written before the first message; ``seakeep.summary`` (MSI,
@@ -73,6 +75,47 @@ def _frame_transform_schema():
                            "is a positive rotation about y)",
             "properties": {"timestamp": stamp, "parent_frame_id": {"type": "string"},
                            "child_frame_id": {"type": "string"}, "translation": vec, "rotation": quat}}
+
+
+_TIME = {"type": "object", "properties": {"sec": {"type": "integer"}, "nsec": {"type": "integer"}}}
+_VEC = {"type": "object", "properties": {"x": _NUM, "y": _NUM, "z": _NUM}}
+_QUAT = {"type": "object", "properties": {"x": _NUM, "y": _NUM, "z": _NUM, "w": _NUM}}
+_COLOR = {"type": "object", "properties": {"r": _NUM, "g": _NUM, "b": _NUM, "a": _NUM}}
+
+
+def _scene_update_schema():
+    """foxglove.SceneUpdate with the parts used here (a triangle list per entity)."""
+    tri = {"type": "object", "properties": {
+        "pose": {"type": "object", "properties": {"position": _VEC, "orientation": _QUAT}},
+        "points": {"type": "array", "items": _VEC}, "color": _COLOR, "colors": {"type": "array", "items": _COLOR},
+        "indices": {"type": "array", "items": {"type": "integer"}}}}
+    arr = {"type": "array", "items": {"type": "object"}}
+    entity = {"type": "object", "properties": {
+        "timestamp": _TIME, "frame_id": {"type": "string"}, "id": {"type": "string"}, "lifetime": _TIME,
+        "frame_locked": {"type": "boolean"}, "metadata": arr, "arrows": arr, "cubes": arr, "spheres": arr,
+        "cylinders": arr, "lines": arr, "triangles": {"type": "array", "items": tri}, "texts": arr, "models": arr}}
+    return {"title": "foxglove.SceneUpdate", "type": "object",
+            "description": "the hull as a triangle mesh in the vessel frame [m] (frame-locked: it moves with the pose)",
+            "properties": {"deletions": arr, "entities": {"type": "array", "items": entity}}}
+
+
+def _log_schema():
+    return {"title": "foxglove.Log", "type": "object",
+            "description": "messages of the run: its setup, and the warnings raised (level 2 info, 3 warning)",
+            "properties": {"timestamp": _TIME, "level": {"type": "integer"}, "message": {"type": "string"},
+                           "name": {"type": "string"}, "file": {"type": "string"}, "line": {"type": "integer"}}}
+
+
+def _hull_scene(vertices, triangles) -> dict:
+    pts = [{"x": float(x), "y": float(y), "z": float(z)} for x, y, z in vertices]
+    return {"deletions": [], "entities": [{
+        "timestamp": {"sec": 0, "nsec": 0}, "frame_id": "vessel", "id": "hull", "lifetime": {"sec": 0, "nsec": 0},
+        "frame_locked": True, "metadata": [], "arrows": [], "cubes": [], "spheres": [], "cylinders": [], "lines": [],
+        "triangles": [{"pose": {"position": {"x": 0.0, "y": 0.0, "z": 0.0},
+                                "orientation": {"x": 0.0, "y": 0.0, "z": 0.0, "w": 1.0}},
+                       "points": pts, "color": {"r": 0.85, "g": 0.35, "b": 0.2, "a": 1.0}, "colors": [],
+                       "indices": [int(i) for i in np.asarray(triangles).ravel()]}],
+        "texts": [], "models": []}]}
 
 
 def quaternion(roll, pitch, yaw):
@@ -149,6 +192,20 @@ class McapRecorder(Recorder):
                                   "points": {k: list(v) for k, v in header.points.items()}, "dt": header.dt}),
             "attrs": json.dumps(header.attrs), "config": json.dumps(header.config),
             "version": seakeep.__version__})
+        # the header first (a file cut early still has it); then, once at t = 0, the hull mesh
+        # (Foxglove's 3D panel) and the run's notes (its Log panel)
+        once = []
+        if header.mesh is not None:
+            sid = self._file.schema("foxglove.SceneUpdate", json.dumps(_scene_update_schema()).encode())
+            once.append((self._file.channel("/vessel/hull", sid), json.dumps(_hull_scene(*header.mesh)).encode()))
+        sid = self._file.schema("foxglove.Log", json.dumps(_log_schema()).encode())
+        log_ch = self._file.channel("/log", sid)
+        lines = [(2, f"seakeep {seakeep.__version__}: {header.attrs.get('radiation_theory', '')} radiation, "
+                     f"U = {header.attrs.get('forward_speed', float('nan')):.4g} m/s, dt = {header.dt:g} s")]
+        lines += [(3, note) for note in header.notes]
+        once += [(log_ch, json.dumps({"timestamp": {"sec": 0, "nsec": 0}, "level": lvl, "message": text,
+                                      "name": "seakeep", "file": "", "line": 0}).encode()) for lvl, text in lines]
+        self._file.messages([c for c, _ in once], [0] * len(once), [m for _, m in once])
 
     def write(self, block: dict) -> None:
         t = np.asarray(block["time"], float)

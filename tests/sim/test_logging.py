@@ -15,6 +15,7 @@ from seakeep.errors import LogFileError, SeakeepWarning
 from seakeep.sim import McapRecorder, Sea, default_vessel, read_log, simulate
 
 U = 0.57 * math.sqrt(9.81 * 40.0)
+SAMPLED = ("/motions", "/waves", "/actuators", "/comfort", "/vessel/pose")  # a message per sample each
 
 
 @pytest.fixture(scope="module", autouse=True)
@@ -58,12 +59,17 @@ def test_the_file_is_self_describing_mcap(logged):
         reader = make_reader(f)
         summary = reader.get_summary()
         topics = {c.topic: summary.schemas[c.schema_id] for c in summary.channels.values()}
-        assert set(topics) == {"/motions", "/waves", "/actuators", "/comfort", "/vessel/pose"}
+        assert set(topics) == set(SAMPLED) | {"/vessel/hull", "/log"}
         assert topics["/vessel/pose"].name == "foxglove.FrameTransform"
+        assert topics["/vessel/hull"].name == "foxglove.SceneUpdate" and topics["/log"].name == "foxglove.Log"
         for sch in topics.values():
             assert sch.encoding == "jsonschema" and "properties" in json.loads(sch.data)
-        counts = summary.statistics.channel_message_counts
-        assert set(counts.values()) == {run.sizes["time"]}
+        counts = {summary.channels[c].topic: n for c, n in summary.statistics.channel_message_counts.items()}
+        assert counts == {**{t: run.sizes["time"] for t in SAMPLED}, "/vessel/hull": 1, "/log": 1}
+        hull = [json.loads(m.data) for _, _, m in reader.iter_messages(topics=["/vessel/hull"])][0]
+        tri = hull["entities"][0]["triangles"][0]
+        assert hull["entities"][0]["frame_id"] == "vessel" and len(tri["indices"]) % 3 == 0
+        assert max(tri["indices"]) == len(tri["points"]) - 1
         assert len(summary.chunk_indexes) > 1 and all(c.compression == "zstd" for c in summary.chunk_indexes)
         times = [m.log_time for _, ch, m in reader.iter_messages(topics=["/motions"])]
         assert times == sorted(times) and times[1] - times[0] == 50_000_000  # ns of simulated time
@@ -73,16 +79,42 @@ def test_the_file_is_self_describing_mcap(logged):
         assert "rad" in desc and "bow down" in desc  # units and signs in the schema
 
 
-def test_a_truncated_log_gives_its_complete_chunks_and_says_what_was_lost(logged, tmp_path):
+@pytest.mark.parametrize("fraction", [0.1, 0.33, 0.5, 0.77, 0.999])
+def test_a_truncated_log_gives_its_complete_chunks_and_says_what_was_lost(logged, tmp_path, fraction):
+    """Cut anywhere: the samples of every complete chunk before the cut come back, exactly, and
+    the warning says how many of the run's samples that is (a cut in the summary section loses
+    the summary and indexes, not a sample)."""
     run, path = logged
     data = path.read_bytes()
     cut = tmp_path / "cut.mcap"
-    cut.write_bytes(data[: len(data) // 2])
-    with pytest.warns(SeakeepWarning, match="incomplete"):
+    cut.write_bytes(data[: int(len(data) * fraction)])
+    with pytest.warns(SeakeepWarning, match=rf"recovered \d+ of {run.sizes['time']} samples"):
         back = read_log(cut)
     n = back.sizes["time"]
-    assert 0 < n < run.sizes["time"]
+    assert 0.8 * fraction * run.sizes["time"] - 60 < n <= run.sizes["time"]  # cut in the summary: all samples
     np.testing.assert_array_equal(back["position"].values, run["position"].values[:n])
+    np.testing.assert_array_equal(back["actuator"].values, run["actuator"].values[:n])
+
+
+def test_rerun_mcap_check_accepts_the_file_and_rejects_a_cut_one(logged, tmp_path):
+    """rerun's own MCAP reader (`rerun mcap check`, in the rerun-sdk wheel): every topic ok;
+    a truncated copy fails there (and passes with --recover)."""
+    import os
+    import shutil
+    import subprocess
+
+    run, path = logged
+    env = {**os.environ, "CI": "true"}
+    exe = shutil.which("rerun")
+    assert exe, "the rerun CLI ships with rerun-sdk"
+    ok = subprocess.run([exe, "mcap", "check", str(path)], capture_output=True, text=True, env=env, timeout=120)
+    assert ok.returncode == 0, ok.stderr
+    for topic in SAMPLED:
+        assert any(line.split()[:1] == ["ok"] and topic in line for line in ok.stdout.splitlines()), ok.stdout
+    cut = tmp_path / "cut.mcap"
+    cut.write_bytes(path.read_bytes()[:-100])
+    bad = subprocess.run([exe, "mcap", "check", str(cut)], capture_output=True, text=True, env=env, timeout=120)
+    assert bad.returncode != 0
 
 
 def test_files_that_are_not_run_logs_are_refused_clearly(tmp_path):
@@ -109,7 +141,7 @@ def test_foxgloves_reader_reads_the_file(logged):
     assert out.returncode == 0, out.stdout + out.stderr
     rep = json.loads(out.stdout)
     n = run.sizes["time"]
-    assert rep["messageCounts"] == {t: n for t in ("/motions", "/waves", "/actuators", "/comfort", "/vessel/pose")}
+    assert rep["messageCounts"] == {**{t: n for t in SAMPLED}, "/vessel/hull": 1, "/log": 1}
     assert all(rep["timeOrdered"].values()) and rep["chunkCompressions"] == ["zstd"] and rep["chunkCount"] > 1
     assert {s["name"] for s in rep["schemas"]} >= {"seakeep.Motions", "foxglove.FrameTransform"}
     assert rep["metadata"] == ["seakeep.run", "seakeep.summary"]
