@@ -63,9 +63,9 @@ def read_log(path) -> xr.Dataset:
     header = json.loads(meta["seakeep.run"]["header"])
     attrs = json.loads(meta["seakeep.run"]["attrs"])
     dofs, inputs, points = header["dofs"], header["actuator_inputs"], header["points"]
-    n = min(len(r) for t, r in rows.items() if t != "/vessel/pose" and (t != "/actuators" or inputs))
+    n = min(len(r) for t, r in rows.items() if t != "/vessel/pose" and (t not in ("/actuators", "/controller") or inputs))
     keys = {"position": dofs, "velocity": dofs, "acceleration": dofs, "force": dofs, "wave_elevation": None,
-            "actuator": inputs, "vertical_acceleration": list(points)}
+            "actuator": inputs, "command": inputs, "vertical_acceleration": list(points)}
     data = {}
     for topic, (_, cols) in TOPICS.items():
         for c in cols:
@@ -77,7 +77,7 @@ def read_log(path) -> xr.Dataset:
                 data[c] = (("time", "actuator_input"), np.zeros((n, 0)))
             else:
                 dim = {"position": "dof", "velocity": "dof", "acceleration": "dof", "force": "dof",
-                       "actuator": "actuator_input", "vertical_acceleration": "point"}[c]
+                       "actuator": "actuator_input", "command": "actuator_input", "vertical_acceleration": "point"}[c]
                 data[c] = (("time", dim), np.array([[m[_OUT.get(c, c)][name] for name in k] for m in msgs], float)
                            .reshape(n, len(k)))
     t = np.array([m["time"] for m in rows["/motions"][:n]], float)

@@ -203,7 +203,8 @@ def simulate(vessel, sea, *, duration: float, dt: float, seed: int | None = None
     xarray.Dataset
         ``position``, ``velocity``, ``acceleration`` on (time, dof); ``wave_elevation`` (time,)
         at the origin; ``force`` (time, dof) wave + actuators; ``actuator`` (time, actuator_input)
-        deflections [rad]; ``vertical_acceleration`` (time, point); ``msi`` [%] (O'Hanlon &
+        deflections [rad]; ``command`` (time, actuator_input) the controller's output [rad] (zero
+        open loop); ``vertical_acceleration`` (time, point); ``msi`` [%] (O'Hanlon &
         McCauley, 2 h) and ``msdv`` [m/s^1.5] (ISO 2631-1) per point, from the record after its
         first tenth (at most 60 s); attributes with units.
     """
@@ -224,6 +225,7 @@ def simulate(vessel, sea, *, duration: float, dt: float, seed: int | None = None
     n = len(vessel.dofs)
     n_act = sum(a.n_inputs for a in vessel.actuators)
     act = np.zeros((nt, n_act))
+    cmd = np.zeros((nt, n_act))  # the controller's output at each step (held over the step after it)
     t = np.arange(nt) * dt
     pts = points if points is not None else {"bow": (0.4 * vessel.length, 0.0), "origin": (0.0, 0.0)}
     names = [nm for a in vessel.actuators for nm in a.names]
@@ -240,7 +242,7 @@ def simulate(vessel, sea, *, duration: float, dt: float, seed: int | None = None
             # open loop (actuators at rest): the forcing is known in advance, so the recursion is one
             # matrix–vector product a step (see simulate_many for many runs at once)
             pos, vel, acc, force, _ = (a[0] for a in _open_loop(sim, t[None], progress=progress))
-            log.columns(t, pos, vel, acc, force, act, 0, nt)
+            log.columns(t, pos, vel, acc, force, act, cmd, 0, nt)
         else:
             pos, vel, acc, force = (np.zeros((nt, n)) for _ in range(4))
             st = sim.state
@@ -250,17 +252,20 @@ def simulate(vessel, sea, *, duration: float, dt: float, seed: int | None = None
                 pos[k], vel[k], acc[k], force[k] = st["position"], st["velocity"], st["acceleration"], st["force"]
                 if n_act:
                     act[k] = np.concatenate(st["actuators"])
-                if k + 1 - done >= log.block:  # hand a block to the sinks while the run goes on
-                    log.columns(t, pos, vel, acc, force, act, done, k + 1)
-                    done = k + 1
                 if k == nt - 1:
                     break
-                st = sim.step(controller(st))
+                u = controller(st)
+                if n_act:
+                    cmd[k] = np.concatenate([np.atleast_1d(np.asarray(c, float)) for c in u])
+                if k + 1 - done >= log.block:  # hand a block to the sinks while the run goes on
+                    log.columns(t, pos, vel, acc, force, act, cmd, done, k + 1)
+                    done = k + 1
+                st = sim.step(u)
                 if bar is not None:
                     bar.update()
             if bar is not None:
                 bar.close()
-            log.columns(t, pos, vel, acc, force, act, done, nt)
+            log.columns(t, pos, vel, acc, force, act, cmd, done, nt)
         eta = realization.elevation(t) if realization is not None else np.zeros(nt)
         vacc = np.stack([point_vertical(acc, vessel.dofs, p) for p in pts.values()], axis=1)
         from seakeep.sim.comfort import msdv, msi
@@ -276,6 +281,7 @@ def simulate(vessel, sea, *, duration: float, dt: float, seed: int | None = None
         {"position": (("time", "dof"), pos), "velocity": (("time", "dof"), vel),
          "acceleration": (("time", "dof"), acc), "force": (("time", "dof"), force),
          "wave_elevation": (("time",), eta), "actuator": (("time", "actuator_input"), act),
+         "command": (("time", "actuator_input"), cmd),
          "vertical_acceleration": (("time", "point"), vacc),
          "msi": (("point",), np.array(msi_p)), "msdv": (("point",), np.array(msdv_p))},
         coords={"time": t, "dof": list(vessel.dofs), "actuator_input": names, "point": list(pts),
@@ -310,19 +316,21 @@ class _Log:
         header = RunHeader(dofs=tuple(vessel.dofs), actuator_inputs=tuple(names),
                            points={k: (float(v[0]), float(v[1])) for k, v in points.items()}, dt=attrs["dt"],
                            attrs=attrs, config=config, notes=notes,
-                           mesh=vessel.hull.mesh() if vessel.hull is not None else None)
+                           mesh=vessel.hull.mesh() if vessel.hull is not None else None,
+                           wave_field=None if realization is None else realization.elevation)
         for r in self.recorders:
             r.start(header)
             self._started.append(r)
 
-    def columns(self, t, pos, vel, acc, force, act, k0, k1):
+    def columns(self, t, pos, vel, acc, force, act, cmd, k0, k1):
         if not self.recorders or k1 <= k0:
             return
         sl = slice(k0, k1)
         eta = self.realization.elevation(t[sl]) if self.realization is not None else np.zeros(k1 - k0)
         vacc = np.stack([point_vertical(acc[sl], self.vessel.dofs, p) for p in self.points.values()], axis=1)
         block = {"time": t[sl], "position": pos[sl], "velocity": vel[sl], "acceleration": acc[sl],
-                 "force": force[sl], "wave_elevation": eta, "actuator": act[sl], "vertical_acceleration": vacc}
+                 "force": force[sl], "wave_elevation": eta, "actuator": act[sl], "command": cmd[sl],
+                 "vertical_acceleration": vacc}
         for r in self.recorders:
             r.write(block)
 

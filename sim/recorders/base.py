@@ -21,6 +21,7 @@ CHANNELS = {
     "force": ("dof", "N | N m (waves + actuators)"),
     "wave_elevation": (None, "m (at the vessel-frame origin)"),
     "actuator": ("actuator_input", "rad (deflection)"),
+    "command": ("actuator_input", "rad (the controller's output; zero in an open-loop run)"),
     "vertical_acceleration": ("point", "m/s^2"),
 }
 
@@ -33,7 +34,8 @@ class RunHeader:
     ``dt`` [s]; ``attrs`` the run's attributes (as :func:`~seakeep.sim.simulate` sets them);
     ``config`` a JSON-serialisable description of the run (vessel, sea, seed, package version);
     ``mesh`` the hull's (vertices (V, 3) [m], triangles (F, 3)) in the vessel frame, or None;
-    ``notes`` the warnings raised while the run was set up.
+    ``notes`` the warnings raised while the run was set up; ``wave_field`` η(t, x, y) [m] at
+    vessel-frame points (the realization's ``elevation``), or None in calm water.
     """
 
     dofs: tuple
@@ -44,6 +46,7 @@ class RunHeader:
     config: dict = field(default_factory=dict)
     mesh: tuple | None = None
     notes: tuple = ()
+    wave_field: object = None
 
 
 class Recorder:

@@ -6,7 +6,8 @@ schemas' descriptions), ``log_time`` = ``publish_time`` = simulated time in ns:
 - ``/motions`` (``seakeep.Motions``): ``position``, ``velocity``, ``acceleration``, ``force`` —
   objects keyed by DOF name;
 - ``/waves`` (``seakeep.Waves``): ``elevation`` at the vessel-frame origin;
-- ``/actuators`` (``seakeep.Actuators``): ``deflection`` keyed by actuator input;
+- ``/actuators`` (``seakeep.Actuators``): ``actuator`` (the deflection) keyed by actuator input;
+- ``/controller`` (``seakeep.ControllerOutput``): ``command`` keyed by actuator input;
 - ``/comfort`` (``seakeep.VerticalAcceleration``): ``vertical_acceleration`` keyed by point;
 - ``/vessel/pose`` (``foxglove.FrameTransform``): the vessel frame in the ``world`` frame
   (heave as z; roll, pitch, yaw as a quaternion), for Foxglove's 3D panel;
@@ -38,6 +39,7 @@ _NUM = {"type": "number"}
 TOPICS = {"/motions": ("seakeep.Motions", ("position", "velocity", "acceleration", "force")),
           "/waves": ("seakeep.Waves", ("wave_elevation",)),
           "/actuators": ("seakeep.Actuators", ("actuator",)),
+          "/controller": ("seakeep.ControllerOutput", ("command",)),
           "/comfort": ("seakeep.VerticalAcceleration", ("vertical_acceleration",)),
           "/vessel/pose": ("foxglove.FrameTransform", ())}
 
@@ -49,6 +51,7 @@ _DESCRIPTION = {
     "force": "wave and actuator force per DOF: N and N m",
     "wave_elevation": "wave elevation at the vessel-frame origin: m, positive up",
     "actuator": "actuator deflection per input: rad (trim tabs: positive trailing edge down)",
+    "command": "the controller's output per actuator input: rad (the commanded deflection; 0 open loop)",
     "vertical_acceleration": "vertical acceleration at named points of the hull: m/s^2, positive up",
 }
 _OUT = {"wave_elevation": "elevation"}
@@ -177,11 +180,11 @@ class McapRecorder(Recorder):
         self._file = McapFile(self.path, library=f"seakeep {seakeep.__version__}", chunk_size=self.chunk_size)
         keys = {"position": header.dofs, "velocity": header.dofs, "acceleration": header.dofs,
                 "force": header.dofs, "wave_elevation": None, "actuator": header.actuator_inputs,
-                "vertical_acceleration": tuple(header.points)}
+                "command": header.actuator_inputs, "vertical_acceleration": tuple(header.points)}
         self._keys = keys
         self._channels, self._templates = {}, {}
         for topic, (name, cols) in TOPICS.items():
-            if topic == "/actuators" and not header.actuator_inputs:
+            if topic in ("/actuators", "/controller") and not header.actuator_inputs:
                 continue
             schema = _frame_transform_schema() if topic == "/vessel/pose" else _schema(name, cols, keys)
             sid = self._file.schema(name, json.dumps(schema).encode())

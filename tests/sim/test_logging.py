@@ -15,7 +15,7 @@ from seakeep.errors import LogFileError, SeakeepWarning
 from seakeep.sim import McapRecorder, Sea, default_vessel, read_log, simulate
 
 U = 0.57 * math.sqrt(9.81 * 40.0)
-SAMPLED = ("/motions", "/waves", "/actuators", "/comfort", "/vessel/pose")  # a message per sample each
+SAMPLED = ("/motions", "/waves", "/actuators", "/controller", "/comfort", "/vessel/pose")  # a message per sample each
 
 
 @pytest.fixture(scope="module", autouse=True)
@@ -39,8 +39,8 @@ def logged(tmp_path_factory):
 def test_mcap_round_trip_is_exact(logged):
     run, path = logged
     back = read_log(path)
-    for name in ("position", "velocity", "acceleration", "force", "wave_elevation", "actuator",
-                 "vertical_acceleration", "msi", "msdv"):
+    assert set(back.data_vars) == set(run.data_vars)
+    for name in run.data_vars:
         np.testing.assert_array_equal(back[name].values, run[name].values, err_msg=name)
     np.testing.assert_array_equal(back["time"].values, run["time"].values)
     assert list(back["dof"].values) == list(run["dof"].values)
@@ -187,3 +187,66 @@ def test_a_killed_run_keeps_its_complete_chunks(logged, tmp_path):
     n = back.sizes["time"]
     assert n > run.sizes["time"]  # more than 30 s were written before the kill
     np.testing.assert_array_equal(back["position"].values[: run.sizes["time"]], run["position"].values)
+
+
+def _rrd_rows(path, component):
+    from collections import Counter
+
+    from rerun.chunk import RrdReader
+
+    counts = Counter()
+    for ch in RrdReader(str(path)).store().stream().filter(components=component, is_static=False):
+        counts[ch.entity_path] += ch.num_rows
+    return counts
+
+
+@pytest.fixture(scope="module")
+def recorded(tmp_path_factory):
+    """The same controlled run to both sinks at once."""
+    import os
+
+    from seakeep.sim import RerunRecorder
+
+    os.environ.setdefault("CI", "true")
+    folder = tmp_path_factory.mktemp("both")
+    v = default_vessel(forward_speed=U)
+    run = simulate(v, Sea.jonswap(hs=2.0, tp=10.0), duration=30.0, dt=0.05, seed=7,
+                   controller=lambda state: [np.radians([4.0, 6.0])],
+                   recorders=[RerunRecorder(folder / "run.rrd"), McapRecorder(folder / "run.mcap")])
+    return run, folder
+
+
+def test_rrd_holds_every_sample_of_every_channel(recorded):
+    """Read back with rerun's own reader (rerun.chunk.RrdReader): every scalar series has one row
+    per sample, the pose one per sample, the wave patch 4 frames a second; `rerun rrd verify`
+    accepts the file (it has its footer)."""
+    import os
+    import shutil
+    import subprocess
+
+    run, folder = recorded
+    n = run.sizes["time"]
+    rows = _rrd_rows(folder / "run.rrd", "Scalars:scalars")
+    want = [f"/motions/{g}/{d}" for g in ("position", "velocity", "acceleration", "force") for d in run["dof"].values]
+    want += ["/waves/elevation"] + [f"/actuators/deflection/{a}" for a in run["actuator_input"].values]
+    want += [f"/controller/command/{a}" for a in run["actuator_input"].values]
+    want += [f"/comfort/vertical_acceleration/{p}" for p in run["point"].values]
+    assert dict(rows) == {e: n for e in want}
+    assert _rrd_rows(folder / "run.rrd", "Transform3D:translation") == {"/world/vessel": n}
+    assert _rrd_rows(folder / "run.rrd", "Mesh3D:vertex_positions") == {"/world/waves": 4 * 30 + 1}
+    out = subprocess.run([shutil.which("rerun"), "rrd", "verify", str(folder / "run.rrd")], capture_output=True,
+                         text=True, env={**os.environ, "CI": "true"}, timeout=120)
+    assert out.returncode == 0, out.stderr
+
+
+def test_rrd_values_are_the_runs(recorded):
+    """The heave series and the pose's translation in the .rrd are the run's (float64 scalars
+    exactly; the pose is stored as float32)."""
+    from rerun.chunk import RrdReader
+
+    run, folder = recorded
+    store = RrdReader(str(folder / "run.rrd")).store().stream()
+    heave = [c for c in store.filter(components="Scalars:scalars", is_static=False)
+             if c.entity_path == "/motions/position/Heave"]
+    got = np.concatenate([np.asarray(c.to_record_batch().column("Scalars:scalars").flatten()) for c in heave])
+    np.testing.assert_array_equal(got, run["position"].sel(dof="Heave").values)
