@@ -324,7 +324,7 @@ def _cmd_simulate(args) -> int:
     run = simulate(vessel, sea, duration=float(run_c.get("duration", 600.0)), dt=float(run_c.get("dt", 0.05)),
                    seed=int(run_c.get("seed", 1)), n_components=int(run_c.get("n_components", 200)),
                    controller=_config_controller(cfg.get("controller", {}), vessel, args.config), points=points,
-                   progress=not args.quiet)
+                   progress=not args.quiet, recorders=_recorders(args))
     if "variables" in out_c:
         missing = sorted(set(out_c["variables"]) - set(run.data_vars))
         if missing:
@@ -337,6 +337,49 @@ def _cmd_simulate(args) -> int:
     if args.output:
         (run[list(out_c["variables"])] if "variables" in out_c else run).to_netcdf(args.output)
         print(f"wrote {args.output}")
+    for path in (args.mcap, args.rrd):
+        if path:
+            print(f"wrote {path}")
+    return 0
+
+
+def _recorders(args) -> list:
+    """The logging sinks asked for with --mcap and --rrd."""
+    from seakeep.sim import McapRecorder, RerunRecorder
+
+    out = []
+    if getattr(args, "mcap", None):
+        out.append(McapRecorder(args.mcap))
+    if getattr(args, "rrd", None):
+        out.append(RerunRecorder(args.rrd))
+    return out
+
+
+def _cmd_replay(args) -> int:
+    """A logged run: its summary; to rerun (--rrd, --viewer); run again and compared (--resimulate)."""
+    from seakeep.sim.replay import read_log, resimulate, to_rerun
+
+    ds = read_log(args.log)
+    a = ds.attrs
+    print(f"{args.log}: {ds.sizes['time']} samples ({float(ds['time'].values[-1]) if ds.sizes['time'] else 0:.6g} s), "
+          f"{a.get('radiation_theory', '?')} radiation, U = {float(a.get('forward_speed', 0)):.4g} m/s, "
+          f"seed {a.get('seed', -1)}, {'controlled' if a.get('controlled') else 'open loop'}")
+    if ds.sizes["time"]:
+        _print_summary(ds)
+    if args.rrd or args.viewer:
+        to_rerun(args.log, args.rrd, spawn=args.viewer)
+        if args.rrd:
+            print(f"wrote {args.rrd} (open it with: rerun {args.rrd})")
+    if args.resimulate:
+        _, _, diff = resimulate(args.log)
+        worst = max(diff.values())
+        print("resimulated from the log's metadata and commands: largest difference "
+              + ", ".join(f"{k} {v:.3g}" for k, v in diff.items())
+              + (" — bit-identical" if worst == 0.0 else ""))
+        if worst > args.tolerance:
+            print(f"seakeep replay: the run differs from its log by {worst:.3g} > --tolerance {args.tolerance:g}",
+                  file=sys.stderr)
+            return 1
     return 0
 
 
@@ -412,7 +455,7 @@ def _print_summary(run) -> None:
     print(f"{'channel':<34} {'unit':>6} {'RMS':>9} {'significant':>12}")
     for name, unit, rms, sig in _summary(run):
         print(f"{name:<34} {unit:>6} {rms:>9.3g} {sig:>12.3g}")
-    for j, p in enumerate(run["point"].values):
+    for j, p in enumerate(run["point"].values if "msi" in run else ()):
         print(f"MSI at {p} (O'Hanlon & McCauley, 2 h): {float(run['msi'].values[j]):.1f} %;  "
               f"MSDV (ISO 2631-1, this record): {float(run['msdv'].values[j]):.3g} m/s^1.5")
 
@@ -430,10 +473,14 @@ def _demo_simulation(out) -> None:
           f"{-vessel.max_growth_rate():.3g} 1/s (hydro and fit cached under {_cache_hint()})")
     sea = Sea.jonswap(hs=2.5, tp=10.0, gamma=3.3)
     print("  sea: JONSWAP Hs 2.5 m, Tp 10 s, gamma 3.3, head seas, 200 components, seed 1; 10 minutes at dt 0.05 s")
-    run = simulate(vessel, sea, duration=600.0, dt=0.05, seed=1, progress=True)
+    from seakeep.sim import McapRecorder, RerunRecorder
+
+    run = simulate(vessel, sea, duration=600.0, dt=0.05, seed=1, progress=True,
+                   recorders=[McapRecorder(out / "demo.mcap"), RerunRecorder(out / "demo.rrd")])
     run.to_netcdf(out / "demo.nc")
     _print_summary(run)
-    print(f"wrote {out / 'demo.nc'}")
+    print(f"wrote {out / 'demo.nc'}, {out / 'demo.mcap'} (Foxglove, or: seakeep replay {out / 'demo.mcap'}) and "
+          f"{out / 'demo.rrd'} (open with: rerun {out / 'demo.rrd'})")
 
 
 def _cache_hint() -> str:
@@ -581,7 +628,22 @@ def _parser() -> argparse.ArgumentParser:
     m.add_argument("config", help="TOML configuration")
     m.add_argument("-o", "--output", metavar="OUT.nc", help="write the run (NetCDF)")
     m.add_argument("--quiet", action="store_true", help="no progress bar")
+    m.add_argument("--mcap", metavar="RUN.mcap", help="log the run to MCAP (Foxglove opens it; seakeep replay reads it)")
+    m.add_argument("--rrd", metavar="RUN.rrd", help="log the run to a rerun recording (open with: rerun RUN.rrd)")
     m.set_defaults(func=_cmd_simulate)
+
+    r = sub.add_parser("replay", help="read a logged run: summary, to rerun, resimulate",
+                       description="Read an MCAP run log (seakeep simulate --mcap): print its summary; convert it to "
+                                   "rerun (--rrd, --viewer); run it again from its metadata and logged commands and "
+                                   "report the largest difference (--resimulate). A truncated log is read up to its "
+                                   "last complete chunk.")
+    r.add_argument("log", help="MCAP log")
+    r.add_argument("--rrd", metavar="OUT.rrd", help="write the run as a rerun recording")
+    r.add_argument("--viewer", action="store_true", help="stream the run to a new rerun viewer")
+    r.add_argument("--resimulate", action="store_true", help="run it again and compare with the log")
+    r.add_argument("--tolerance", type=float, default=0.0,
+                   help="largest difference --resimulate accepts (default 0: bit-identical)")
+    r.set_defaults(func=_cmd_replay)
 
     d = sub.add_parser("demo", help="the main job on the built-in vessel",
                        description="Run the seakeep pipeline on the built-in fast vessel.")

@@ -1,4 +1,5 @@
-"""Reading run logs back: :func:`read_log` → the Dataset :func:`~seakeep.sim.simulate` returns.
+"""Run logs read back: :func:`read_log` → the Dataset :func:`~seakeep.sim.simulate` returns;
+:func:`resimulate` (the run again from the log's metadata and commands), :func:`to_rerun`.
 
 The MCAP file is read with the non-seeking reader in file order (``log_time_order=False``), so a
 file cut short — a killed run — still gives every complete chunk; how much was lost is said in a
@@ -19,7 +20,7 @@ import xarray as xr
 from seakeep.errors import LogFileError, SeakeepWarning
 from seakeep.sim.recorders.mcap import _OUT, TOPICS
 
-__all__ = ["read_log"]
+__all__ = ["read_log", "rebuild", "resimulate", "to_rerun"]
 
 _MAGIC = b"\x89MCAP0\r\n"
 
@@ -94,3 +95,149 @@ def read_log(path) -> xr.Dataset:
     return xr.Dataset(data, coords={"time": t, "dof": dofs, "actuator_input": inputs, "point": list(points),
                                     "point_x": ("point", [float(v[0]) for v in points.values()]),
                                     "point_y": ("point", [float(v[1]) for v in points.values()])}, attrs=attrs)
+
+
+def _sea_from(cfg):
+    """The :class:`~seakeep.sim.Sea` of a log's configuration (None: calm water)."""
+    import dataclasses
+    import math
+
+    from seakeep.sim.waves import Sea
+
+    if cfg is None:
+        return None
+    kw = {}
+    for f in dataclasses.fields(Sea):
+        v = cfg.get(f.name, f.default)
+        kw[f.name] = f.default if v is None and isinstance(f.default, float) else v
+    if not math.isfinite(kw.get("depth", math.inf)):
+        kw["depth"] = math.inf
+    return Sea(**kw)
+
+
+def rebuild(path) -> tuple:
+    """(vessel, sea, config) of the run logged in ``path``, rebuilt from its metadata: the
+    built-in vessel from its arguments (the hydro and fit come from the cache or are recomputed),
+    the sea from its parameters.
+
+    Raises
+    ------
+    LogFileError
+        When the log's vessel was built from a hull the log does not hold (VesselModel.build
+        with a user hull): rebuild it yourself and call :func:`resimulate` with ``vessel=``.
+    """
+    config = _metadata(path)["config"]
+    args = dict(config.get("vessel", {}))
+    kind = args.pop("kind", None)
+    if kind != "default_vessel":
+        raise LogFileError(f"{path}: the run's vessel was built from hull {args.get('hull', '?')!r} with "
+                           "VesselModel.build, which the log does not hold; rebuild that vessel and pass it as "
+                           "resimulate(path, vessel=...).")
+    from seakeep.sim.vessel import default_vessel
+
+    args["dofs"], args["headings"] = tuple(args["dofs"]), tuple(args["headings"])
+    return default_vessel(**args), _sea_from(config.get("sea")), config
+
+
+def _metadata(path) -> dict:
+    from mcap.reader import NonSeekingReader
+
+    with open(path, "rb") as f:
+        if f.read(len(_MAGIC)) != _MAGIC:
+            raise LogFileError(f"{path}: not an MCAP file; give a log written by seakeep.")
+        f.seek(0)
+        try:
+            for rec in NonSeekingReader(f).iter_metadata():
+                if rec.name == "seakeep.run":
+                    return {k: json.loads(v) if k != "version" else v for k, v in rec.metadata.items()}
+        except Exception:  # a damaged tail: the header comes first, so reaching here means it is missing
+            pass
+    raise LogFileError(f"{path}: no seakeep.run metadata record; not a seakeep run log.")
+
+
+def resimulate(path, *, vessel=None) -> tuple:
+    """Run the logged run again — the same vessel, sea, seed, step and the logged controller
+    commands — and compare. Returns (logged, again, largest absolute difference of position,
+    velocity and acceleration per DOF as a dict)."""
+    from seakeep.sim.simulate import simulate
+
+    logged = read_log(path)
+    v, sea, config = rebuild(path) if vessel is None else (vessel, *rebuild_sea(path))
+    a = logged.attrs
+    dt = float(a["dt"])
+    cmd = logged["command"].values
+    sizes = [act.n_inputs for act in v.actuators]
+    splits = np.cumsum(sizes)[:-1]
+
+    def replayed(state):
+        k = int(round(state["time"] / dt))
+        return np.split(cmd[min(k, cmd.shape[0] - 1)], splits)
+
+    again = simulate(v, sea, duration=float(config["duration"]), dt=dt, seed=None if a["seed"] < 0 else int(a["seed"]),
+                     n_components=int(a.get("n_components", 200)), controller=replayed if a.get("controlled") else None,
+                     points={str(p): (float(x), float(y)) for p, x, y in
+                             zip(logged["point"].values, logged["point_x"].values, logged["point_y"].values)},
+                     memory=bool(a.get("memory", 1)))
+    n = logged.sizes["time"]
+    diff = {name: float(np.abs(again[name].values[:n] - logged[name].values).max())
+            for name in ("position", "velocity", "acceleration")}
+    return logged, again, diff
+
+
+def rebuild_sea(path) -> tuple:
+    """(sea, config) of a log (for :func:`resimulate` with a vessel of one's own)."""
+    config = _metadata(path)["config"]
+    return _sea_from(config.get("sea")), config
+
+
+def to_rerun(path, rrd=None, *, spawn: bool = False) -> None:
+    """Convert the MCAP log ``path`` to a rerun recording (``rrd`` file, or a spawned viewer),
+    with the hull mesh from the log and the wave surface when the sea can be rebuilt."""
+    from seakeep.sim.recorders.base import CHANNELS, RunHeader
+    from seakeep.sim.recorders.rerun import RerunRecorder
+
+    ds = read_log(path)
+    meta = _metadata(path)
+    mesh = _mesh(path)
+    wave_field = None
+    try:
+        vessel, sea, config = rebuild(path)
+        if sea is not None:
+            from seakeep.sim.simulate import _realize
+
+            a = ds.attrs
+            wave_field = _realize(vessel, sea, rng=None, seed=int(a["seed"]), n_components=int(a["n_components"])).elevation
+    except LogFileError:
+        pass
+    header = RunHeader(dofs=tuple(ds["dof"].values.tolist()), actuator_inputs=tuple(ds["actuator_input"].values.tolist()),
+                       points={str(p): (float(x), float(y)) for p, x, y in
+                               zip(ds["point"].values, ds["point_x"].values, ds["point_y"].values)},
+                       dt=float(ds.attrs["dt"]), attrs=dict(ds.attrs), config=meta["config"], mesh=mesh,
+                       wave_field=wave_field)
+    rec = RerunRecorder(rrd, spawn=spawn)
+    try:
+        rec.start(header)
+        t = ds["time"].values
+        for k0 in range(0, t.size, 2000):
+            block = {"time": t[k0:k0 + 2000]}
+            block.update({c: ds[c].values[k0:k0 + 2000] for c in CHANNELS})
+            rec.write(block)
+        if "msi" in ds:
+            rec.finish({"msi": ds["msi"].values, "msdv": ds["msdv"].values})
+    finally:
+        rec.close()
+
+
+def _mesh(path):
+    """The hull mesh of the log's /vessel/hull message, or None."""
+    from mcap.reader import NonSeekingReader
+
+    with open(path, "rb") as f:
+        try:
+            for _, channel, message in NonSeekingReader(f).iter_messages(topics=["/vessel/hull"], log_time_order=False):
+                tri = json.loads(message.data)["entities"][0]["triangles"][0]
+                v = np.array([[p["x"], p["y"], p["z"]] for p in tri["points"]], float)
+                return v, np.array(tri["indices"], np.int64).reshape(-1, 3)
+        except Exception:
+            return None
+    return None

@@ -234,7 +234,8 @@ def simulate(vessel, sea, *, duration: float, dt: float, seed: int | None = None
              "forward_speed": vessel.forward_speed, "dt": float(dt), "memory": int(bool(memory)),
              "radiation_theory": vessel.sources.get("radiation", ""),
              "excitation_theory": vessel.sources.get("excitation", ""),
-             "seed": -1 if seed is None else int(seed), "n_samples": int(nt)}
+             "seed": -1 if seed is None else int(seed), "n_samples": int(nt),
+             "controlled": int(controller is not None), "n_components": int(n_components)}
     log = _Log(recorders, vessel, realization, pts, names, attrs, sea=sea, duration=duration,
                n_components=n_components, notes=tuple(notes))
     try:

@@ -71,7 +71,12 @@ def test_demo_writes_the_default_hull(tmp_path):
     with xr.open_dataset(tmp_path / "demo" / "demo.nc") as run:
         assert run["position"].dims == ("time", "dof") and run.sizes["time"] == 12001
         assert 0 < float(run["msi"].sel(point="bow")) < 100
-    assert "MSI at bow" in res.stdout
+        from seakeep.sim import read_log
+
+        logged = read_log(tmp_path / "demo" / "demo.mcap")  # the same run, logged
+        np.testing.assert_array_equal(logged["position"].values, run["position"].values)
+    assert (tmp_path / "demo" / "demo.rrd").stat().st_size > 100_000
+    assert "MSI at bow" in res.stdout and "rerun " in res.stdout
 
 
 def test_simulate_runs_a_config_file(tmp_path):
@@ -180,3 +185,29 @@ def test_hydro_default_prints_raos_that_start_at_one():
     assert float(line.split()[1]) == pytest.approx(1.0, abs=0.05)  # long head waves: heave follows the wave
     res = _run("hydro", "--default", "--quiet")
     assert res.returncode != 0 and "exactly one of --speed" in res.stderr
+
+
+def test_simulate_logs_and_replay_reads_converts_and_resimulates(tmp_path):
+    """seakeep simulate --mcap --rrd, then seakeep replay: the summary, the .rrd conversion,
+    --resimulate bit-identical (a 60 s controlled run); a truncated log is read with the loss
+    said; random bytes get a one-line error."""
+    cfg = tmp_path / "run.toml"
+    cfg.write_text('[vessel]\nfn = 0.57\n\n[sea]\nkind = "jonswap"\nhs = 2.0\ntp = 10.0\n\n'
+                   '[run]\nduration = 60.0\ndt = 0.05\nseed = 5\n\n[controller]\nkind = "fixed"\ndeflection_deg = 6.0\n')
+    env = {"SEAKEEP_CACHE": str(tmp_path / "cache"), "CI": "true"}
+    log, rrd = tmp_path / "run.mcap", tmp_path / "run.rrd"
+    res = _run("simulate", str(cfg), "--mcap", str(log), "--rrd", str(rrd), "--quiet", env=env)
+    assert res.returncode == 0, res.stderr
+    assert log.stat().st_size > 0 and rrd.stat().st_size > 0
+    res = _run("replay", str(log), "--resimulate", "--rrd", str(tmp_path / "again.rrd"), env=env)
+    assert res.returncode == 0, res.stderr
+    assert "1201 samples" in res.stdout and "controlled" in res.stdout and "bit-identical" in res.stdout
+    assert (tmp_path / "again.rrd").stat().st_size > 0
+    cut = tmp_path / "cut.mcap"
+    cut.write_bytes(log.read_bytes()[: log.stat().st_size // 2])
+    res = _run("replay", str(cut), env=env)
+    assert res.returncode == 0 and "incomplete" in res.stderr and "Traceback" not in res.stderr
+    junk = tmp_path / "junk.mcap"
+    junk.write_bytes(bytes(range(256)) * 8)
+    res = _run("replay", str(junk), env=env)
+    assert res.returncode == 2 and "not an MCAP file" in res.stderr and "Traceback" not in res.stderr
