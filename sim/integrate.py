@@ -115,6 +115,7 @@ class Simulator:
         self.realization = realization
         self._dt = float(dt)
         self._fx, self._we = wave_forcing(vessel, realization)
+        self._rho = float(vessel.hydro["rho"])  # read once: a Dataset lookup per step costs more than the step
         self.reset()
 
     # -- forcing ---------------------------------------------------------------------------
@@ -128,8 +129,7 @@ class Simulator:
     def actuator_force(self, act_states) -> np.ndarray:
         f = np.zeros(len(self.vessel.dofs))
         for a, s in zip(self.vessel.actuators, act_states):
-            f = f + a.force(s, forward_speed=self.vessel.forward_speed, dofs=self.vessel.dofs,
-                            rho=float(self.vessel.hydro["rho"]))
+            f = f + a.force(s, forward_speed=self.vessel.forward_speed, dofs=self.vessel.dofs, rho=self._rho)
         return f
 
     # -- state -----------------------------------------------------------------------------

@@ -206,7 +206,7 @@ def to_rerun(path, rrd=None, *, spawn: bool = False) -> None:
             from seakeep.sim.simulate import _realize
 
             a = ds.attrs
-            wave_field = _realize(vessel, sea, rng=None, seed=int(a["seed"]), n_components=int(a["n_components"])).elevation
+            wave_field = _realize(vessel, sea, rng=None, seed=int(a["seed"]), n_components=int(a["n_components"])).surface
     except LogFileError:
         pass
     header = RunHeader(dofs=tuple(ds["dof"].values.tolist()), actuator_inputs=tuple(ds["actuator_input"].values.tolist()),

@@ -267,7 +267,10 @@ def simulate(vessel, sea, *, duration: float, dt: float, seed: int | None = None
             if bar is not None:
                 bar.close()
             log.columns(t, pos, vel, acc, force, act, cmd, done, nt)
-        eta = realization.elevation(t) if realization is not None else np.zeros(nt)
+        if log.eta is not None:  # computed block by block for the sinks
+            eta = log.eta
+        else:
+            eta = realization.elevation(t) if realization is not None else np.zeros(nt)
         vacc = np.stack([point_vertical(acc, vessel.dofs, p) for p in pts.values()], axis=1)
         from seakeep.sim.comfort import msdv, msi
 
@@ -303,6 +306,7 @@ class _Log:
         self.recorders = tuple(recorders)
         self.vessel, self.realization, self.points = vessel, realization, points
         self._started = []
+        self.eta = None
         if not self.recorders:
             return
         import dataclasses
@@ -318,16 +322,21 @@ class _Log:
                            points={k: (float(v[0]), float(v[1])) for k, v in points.items()}, dt=attrs["dt"],
                            attrs=attrs, config=config, notes=notes,
                            mesh=vessel.hull.mesh() if vessel.hull is not None else None,
-                           wave_field=None if realization is None else realization.elevation)
+                           wave_field=None if realization is None else realization.surface)
         for r in self.recorders:
             r.start(header)
             self._started.append(r)
 
     def columns(self, t, pos, vel, acc, force, act, cmd, k0, k1):
+        """Hand samples k0 … k1 − 1 to the sinks; fills ``self.eta`` there (the run's elevation,
+        computed once)."""
         if not self.recorders or k1 <= k0:
             return
         sl = slice(k0, k1)
+        if self.eta is None:
+            self.eta = np.full(t.size, np.nan)
         eta = self.realization.elevation(t[sl]) if self.realization is not None else np.zeros(k1 - k0)
+        self.eta[sl] = eta
         vacc = np.stack([point_vertical(acc[sl], self.vessel.dofs, p) for p in self.points.values()], axis=1)
         block = {"time": t[sl], "position": pos[sl], "velocity": vel[sl], "acceleration": acc[sl],
                  "force": force[sl], "wave_elevation": eta, "actuator": act[sl], "command": cmd[sl],

@@ -118,6 +118,16 @@ class WaveRealization:
             out += self.amplitude[j] * np.cos(we[j] * t - kx[j] * x - ky[j] * y + self.phase[j])
         return out
 
+    def surface(self, t, x, y) -> np.ndarray:
+        """η [m] (F, V) on a fixed set of vessel-frame points (x, y) (V,) at times t (F,): one
+        complex matrix product, Re[(a e^{i(φ − k·x)}) e^{iω_e t}] — for drawing a patch of the
+        sea at many instants (the same values as :meth:`elevation`)."""
+        t, x, y = (np.atleast_1d(np.asarray(v, float)) for v in (t, x, y))
+        kx = self.wavenumber * np.cos(self.direction)
+        ky = self.wavenumber * np.sin(self.direction)
+        space = self.amplitude * np.exp(1j * (self.phase - np.outer(x, kx) - np.outer(y, ky)))  # (V, N)
+        return (np.exp(1j * np.outer(t, self.encounter_omega)) @ space.T).real
+
     def complex_amplitudes(self) -> np.ndarray:
         """a e^{iφ} (N,): η at the origin is Re Σ a e^{i(ω_e t + φ)}."""
         return self.amplitude * np.exp(1j * self.phase)

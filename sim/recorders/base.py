@@ -34,8 +34,9 @@ class RunHeader:
     ``dt`` [s]; ``attrs`` the run's attributes (as :func:`~seakeep.sim.simulate` sets them);
     ``config`` a JSON-serialisable description of the run (vessel, sea, seed, package version);
     ``mesh`` the hull's (vertices (V, 3) [m], triangles (F, 3)) in the vessel frame, or None;
-    ``notes`` the warnings raised while the run was set up; ``wave_field`` η(t, x, y) [m] at
-    vessel-frame points (the realization's ``elevation``), or None in calm water.
+    ``notes`` the warnings raised while the run was set up; ``wave_field`` η(t (F,), x (V,),
+    y (V,)) → (F, V) [m] at vessel-frame points (the realization's ``surface``), or None in
+    calm water.
     """
 
     dofs: tuple

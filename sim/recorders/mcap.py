@@ -215,6 +215,7 @@ class McapRecorder(Recorder):
         k = t.size
         ns = np.rint(t * 1e9).astype(np.int64)
         dofs = self._header.dofs
+        ts = _reprs(t)  # once for every topic
         per_topic = []
         for topic, cid in self._channels.items():
             if topic == "/vessel/pose":
@@ -229,12 +230,11 @@ class McapRecorder(Recorder):
                 tmpl = self._templates[topic]
                 per_topic.append([(tmpl % (sec[i], nsec[i], *strs[i * w:(i + 1) * w])).encode() for i in range(k)])
                 continue
-            cols = [t[:, None]] + [np.asarray(block[c], float).reshape(k, -1) for c in TOPICS[topic][1]]
-            vals = np.concatenate(cols, axis=1)
+            vals = np.concatenate([np.asarray(block[c], float).reshape(k, -1) for c in TOPICS[topic][1]], axis=1)
             strs = _reprs(vals)
             w = vals.shape[1]
             tmpl = self._templates[topic]
-            per_topic.append([(tmpl % tuple(strs[i * w:(i + 1) * w])).encode() for i in range(k)])
+            per_topic.append([(tmpl % (ts[i], *strs[i * w:(i + 1) * w])).encode() for i in range(k)])
         # sample by sample, every topic: the file is in time order
         nch = len(per_topic)
         ids = np.tile(np.array(list(self._channels.values()), np.uint16), k)

@@ -64,7 +64,7 @@ class McapFile:
         zstd compression level.
     """
 
-    def __init__(self, path, *, library: str, chunk_size: int = 1 << 20, level: int = 3):
+    def __init__(self, path, *, library: str, chunk_size: int = 1 << 20, level: int = 1):
         import zstandard
 
         self._f = open(path, "wb")

@@ -70,6 +70,13 @@ class RerunRecorder(Recorder):
         Start a viewer and stream to it.
     waves
         Log the wave-surface patch (default True when the sea is known).
+
+    Notes
+    -----
+    Writing a file, the blocks are handed to rerun when the run ends (also when it stops on an
+    exception): rerun's encoder working beside a controlled run's step loop slowed it by 60 %,
+    handed the data at the end 17 % (``bench/logging.py``). Streaming to a viewer sends each
+    block at once. The crash-safe log is the MCAP one.
     """
 
     def __init__(self, path=None, *, connect: str | None = None, spawn: bool = False, waves: bool = True):
@@ -81,6 +88,7 @@ class RerunRecorder(Recorder):
         self.connect, self.spawn, self.waves = connect, bool(spawn), bool(waves)
         self._rec = None
         self._next_wave = 0.0
+        self._held = []
 
     def start(self, header: RunHeader) -> None:
         import rerun as rr
@@ -122,6 +130,12 @@ class RerunRecorder(Recorder):
                                                          albedo_factor=[40, 90, 200, 160]), static=True)
 
     def write(self, block: dict) -> None:
+        if self.path is not None:  # a file: handed over at the end (see the class notes)
+            self._held.append(block)
+        else:
+            self._send(block)
+
+    def _send(self, block: dict) -> None:
         import rerun as rr
 
         rec, h = self._rec, self._header
@@ -154,16 +168,22 @@ class RerunRecorder(Recorder):
             if tw.size:
                 self._next_wave = tw[-1] + step
                 gx, gy = self._grid
-                eta = np.stack([h.wave_field(ti, gx, gy) for ti in tw])  # (F, V)
+                eta = h.wave_field(tw, gx, gy)  # (F, V)
                 verts = np.stack([np.broadcast_to(gx, eta.shape), np.broadcast_to(gy, eta.shape), eta], axis=-1)
                 wns = np.rint(tw * 1e9).astype(np.int64)
                 rec.send_columns("world/waves", indexes=[rr.TimeColumn("time", duration=wns.astype("timedelta64[ns]"))],
                                  columns=rr.Mesh3D.columns(vertex_positions=verts.reshape(-1, 3).astype(np.float32))
                                  .partition([gx.size] * tw.size))
 
+    def _release(self) -> None:
+        held, self._held = self._held, []
+        for block in held:
+            self._send(block)
+
     def finish(self, summary: dict) -> None:
         import rerun as rr
 
+        self._release()
         lines = ["| point | MSI [%] | MSDV [m/s^1.5] |", "|---|---|---|"]
         for p, a, b in zip(self._header.points, np.ravel(summary["msi"]), np.ravel(summary["msdv"])):
             lines.append(f"| {p} | {float(a):.3g} | {float(b):.3g} |")
@@ -174,5 +194,6 @@ class RerunRecorder(Recorder):
 
     def close(self) -> None:
         if self._rec is not None:
+            self._release()  # a run that stopped early keeps what it computed
             self._rec.disconnect()  # flushes and writes the footer
             self._rec = None

@@ -77,6 +77,14 @@ def test_same_seed_same_record_different_seed_different():
         sea.realize(forward_speed=U)
 
 
+def test_surface_is_the_elevation_on_a_grid():
+    """WaveRealization.surface (one matrix product, for drawing) equals elevation point by point,
+    in an oblique spread sea with signed encounter frequencies."""
+    rz = Sea.jonswap(hs=2.0, tp=8.0, direction=2.5, spreading=4.0).realize(forward_speed=U, seed=2, n_components=150)
+    t, x, y = np.linspace(0, 60, 9), np.linspace(-30, 30, 7), np.linspace(-15, 15, 7)
+    np.testing.assert_allclose(rz.surface(t, x, y), rz.elevation(t[:, None], x[None], y[None]), rtol=0, atol=1e-12)
+
+
 def test_elevation_reproduces_the_input_spectrum():
     """A 3 h record at the origin of a vessel at rest: variance Hs²/16 within 3 %; Welch's
     spectrum, integrated over four bands between 0.8 and 1.8 ω_p (a Welch bin alone scatters by
