@@ -12,9 +12,10 @@ TrimTabs, default_trim_tabs
 Simulator, simulate, simulate_many
     The step API, a whole run to an xarray Dataset, and many runs as one batched recursion
     (any concurrent.futures executor).
-Recorder, McapRecorder, RerunRecorder, read_log
+Recorder, McapRecorder, RerunRecorder, StepLog, read_log
     Logging sinks given to ``simulate(recorders=...)`` — the MCAP log (Foxglove reads it), the
-    rerun recording — and the MCAP log read back as the Dataset ``simulate`` returns.
+    rerun recording — a run through the step API logged with ``StepLog``, and the MCAP log read
+    back as the Dataset ``simulate`` returns.
 
 It imports :mod:`seakeep.retardation`, :mod:`seakeep.hydro` and the root only.
 """
@@ -23,9 +24,9 @@ from seakeep.sim.actuators import TrimTabs, default_trim_tabs
 from seakeep.sim.integrate import Simulator, discretise
 from seakeep.sim.recorders import McapRecorder, Recorder, RerunRecorder
 from seakeep.sim.replay import read_log
-from seakeep.sim.simulate import point_vertical, simulate, simulate_many
+from seakeep.sim.simulate import StepLog, point_vertical, simulate, simulate_many
 from seakeep.sim.vessel import VesselModel, default_vessel
 from seakeep.sim.waves import Sea, WaveRealization, jonswap, pierson_moskowitz, spreading
 
 __all__ = ["VesselModel", "default_vessel", "Sea", "WaveRealization", "TrimTabs", "default_trim_tabs", "Simulator",
-           "discretise", "simulate", "simulate_many", "McapRecorder", "RerunRecorder", "Recorder", "read_log", "point_vertical", "jonswap", "pierson_moskowitz", "spreading"]
+           "discretise", "simulate", "simulate_many", "McapRecorder", "RerunRecorder", "Recorder", "StepLog", "read_log", "point_vertical", "jonswap", "pierson_moskowitz", "spreading"]

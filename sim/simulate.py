@@ -11,7 +11,7 @@ from scipy.integrate import trapezoid
 from seakeep.errors import ComputationError, InputError
 from seakeep.sim.integrate import Simulator
 
-__all__ = ["simulate", "simulate_many", "point_vertical"]
+__all__ = ["simulate", "simulate_many", "point_vertical", "StepLog"]
 
 
 def point_vertical(values, dofs, point) -> np.ndarray:
@@ -229,13 +229,8 @@ def simulate(vessel, sea, *, duration: float, dt: float, seed: int | None = None
     t = np.arange(nt) * dt
     pts = points if points is not None else {"bow": (0.4 * vessel.length, 0.0), "origin": (0.0, 0.0)}
     names = [nm for a in vessel.actuators for nm in a.names]
-    attrs = {"units": "SI: m and rad, m/s and rad/s, m/s^2 and rad/s^2, N and N m; actuator deflections in rad",
-             "frame": "seakeep vessel frame: x forward, y to port, z up; pitch positive bow down",
-             "forward_speed": vessel.forward_speed, "dt": float(dt), "memory": int(bool(memory)),
-             "radiation_theory": vessel.sources.get("radiation", ""),
-             "excitation_theory": vessel.sources.get("excitation", ""),
-             "seed": -1 if seed is None else int(seed), "n_samples": int(nt),
-             "controlled": int(controller is not None), "n_components": int(n_components)}
+    attrs = _run_attrs(vessel, dt=dt, memory=memory, seed=seed, n_samples=nt, controlled=controller is not None,
+                       n_components=n_components)
     log = _Log(recorders, vessel, realization, pts, names, attrs, sea=sea, duration=duration,
                n_components=n_components, notes=tuple(notes))
     try:
@@ -272,13 +267,8 @@ def simulate(vessel, sea, *, duration: float, dt: float, seed: int | None = None
         else:
             eta = realization.elevation(t) if realization is not None else np.zeros(nt)
         vacc = np.stack([point_vertical(acc, vessel.dofs, p) for p in pts.values()], axis=1)
-        from seakeep.sim.comfort import msdv, msi
-
-        skip = int(round(min(0.1 * duration, 60.0) / dt))  # leave the start-up transient out of the measures
-        ok = nt - skip >= 8
-        msi_p = [msi(vacc[skip:, j], dt) if ok else math.nan for j in range(vacc.shape[1])]
-        msdv_p = [msdv(vacc[skip:, j], dt) if ok else math.nan for j in range(vacc.shape[1])]
-        log.finish({"msi": np.array(msi_p), "msdv": np.array(msdv_p)})
+        msi_p, msdv_p = _comfort(vacc, dt)
+        log.finish({"msi": msi_p, "msdv": msdv_p})
     finally:
         log.close()
     return xr.Dataset(
@@ -292,6 +282,99 @@ def simulate(vessel, sea, *, duration: float, dt: float, seed: int | None = None
                 "point_x": ("point", [float(p[0]) for p in pts.values()]),
                 "point_y": ("point", [float(p[1]) for p in pts.values()])},
         attrs=attrs)
+
+
+def _run_attrs(vessel, *, dt, memory, seed, n_samples, controlled, n_components) -> dict:
+    """The attributes of a run's Dataset (and of its logs)."""
+    return {"units": "SI: m and rad, m/s and rad/s, m/s^2 and rad/s^2, N and N m; actuator deflections in rad",
+            "frame": "seakeep vessel frame: x forward, y to port, z up; pitch positive bow down",
+            "forward_speed": vessel.forward_speed, "dt": float(dt), "memory": int(bool(memory)),
+            "radiation_theory": vessel.sources.get("radiation", ""),
+            "excitation_theory": vessel.sources.get("excitation", ""),
+            "seed": -1 if seed is None else int(seed), "n_samples": int(n_samples),
+            "controlled": int(bool(controlled)), "n_components": int(n_components)}
+
+
+def _comfort(vacc, dt) -> tuple:
+    """MSI [%] and MSDV per point (columns of ``vacc``), leaving out the start-up transient (the
+    first tenth of the record, at most 60 s)."""
+    from seakeep.sim.comfort import msdv, msi
+
+    nt = vacc.shape[0]
+    skip = int(round(min(0.1 * (nt - 1) * dt, 60.0) / dt))
+    ok = nt - skip >= 8
+    return (np.array([msi(vacc[skip:, j], dt) if ok else math.nan for j in range(vacc.shape[1])]),
+            np.array([msdv(vacc[skip:, j], dt) if ok else math.nan for j in range(vacc.shape[1])]))
+
+
+class StepLog:
+    """Log a run driven through the step API (:class:`~seakeep.sim.Simulator`, as the envs do).
+
+    Parameters
+    ----------
+    simulator
+        The :class:`~seakeep.sim.Simulator` being stepped.
+    recorders
+        The sinks (:class:`~seakeep.sim.McapRecorder`, :class:`~seakeep.sim.RerunRecorder`).
+    points
+        {name: (x, y)} [m] for vertical accelerations (default: bow at 0.4 L, origin).
+    sea, seed, n_components
+        What the realization was drawn from (written into the log's configuration, so that a
+        replay can rebuild it).
+
+    Call :meth:`add` with each state (and the command then applied), and :meth:`close` at the
+    end (or use it as a context manager: an exception closes the files with what was logged).
+    """
+
+    def __init__(self, simulator, recorders, *, points=None, sea=None, seed=None, n_components: int = 0):
+        v = simulator.vessel
+        self._dt = float(simulator.disc.dt)
+        self._pts = points if points is not None else {"bow": (0.4 * v.length, 0.0), "origin": (0.0, 0.0)}
+        names = [nm for a in v.actuators for nm in a.names]
+        attrs = _run_attrs(v, dt=self._dt, memory=simulator.disc.n_memory > 0, seed=seed, n_samples=-1,
+                           controlled=True, n_components=n_components)
+        self._log = _Log(recorders, v, simulator.realization, self._pts, names, attrs, sea=sea,
+                         duration=float("nan"), n_components=n_components)
+        self._rows = []
+        self._vacc = []
+        self._n_act = len(names)
+
+    def add(self, state, command=None) -> None:
+        """One sample: a :attr:`Simulator.state` and the command given for the step after it."""
+        cmd = (np.zeros(self._n_act) if command is None else
+               np.concatenate([np.atleast_1d(np.asarray(c, float)) for c in command]))
+        act = np.concatenate(state["actuators"]) if self._n_act else np.zeros(0)
+        self._rows.append((state["time"], state["position"], state["velocity"], state["acceleration"],
+                           state["force"], act, cmd))
+        if len(self._rows) >= self._log.block:
+            self._flush()
+
+    def _flush(self) -> None:
+        if not self._rows:
+            return
+        t, pos, vel, acc, force, act, cmd = (np.array(c, float) for c in zip(*self._rows))
+        self._rows = []
+        k = t.size
+        self._log.eta = None
+        self._log.columns(t, pos, vel, acc, force, act.reshape(k, -1), cmd.reshape(k, -1), 0, k)
+        self._vacc.append(np.stack([point_vertical(acc, self._log.vessel.dofs, p) for p in self._pts.values()], 1))
+
+    def close(self, *, complete: bool = True) -> None:
+        """Hand over the rest; with ``complete`` the summary (MSI, MSDV of what was logged) too."""
+        try:
+            self._flush()
+            if complete and self._vacc:
+                msi_p, msdv_p = _comfort(np.concatenate(self._vacc), self._dt)
+                self._log.finish({"msi": msi_p, "msdv": msdv_p})
+        finally:
+            self._log.close()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, kind, value, tb):
+        self.close(complete=kind is None)
+        return False
 
 
 class _Log:
@@ -317,7 +400,8 @@ class _Log:
         sea_d = None if sea is None else {k: (None if isinstance(v, float) and not math.isfinite(v) else v)
                                          for k, v in dataclasses.asdict(sea).items()}
         config = {"seakeep": seakeep.__version__, "vessel": dict(vessel.build_args), "sea": sea_d,
-                  "duration": float(duration), "n_components": int(n_components), **attrs}
+                  "duration": float(duration) if math.isfinite(duration) else None, "n_components": int(n_components),
+                  **attrs}
         header = RunHeader(dofs=tuple(vessel.dofs), actuator_inputs=tuple(names),
                            points={k: (float(v[0]), float(v[1])) for k, v in points.items()}, dt=attrs["dt"],
                            attrs=attrs, config=config, notes=notes,

@@ -250,3 +250,30 @@ def test_rrd_values_are_the_runs(recorded):
              if c.entity_path == "/motions/position/Heave"]
     got = np.concatenate([np.asarray(c.to_record_batch().column("Scalars:scalars").flatten()) for c in heave])
     np.testing.assert_array_equal(got, run["position"].sel(dof="Heave").values)
+
+
+def test_a_run_through_the_step_api_logs_as_simulate_does(logged, tmp_path):
+    """StepLog (the envs' way): the same vessel, sea, seed and commands stepped by hand and logged
+    read back equal to simulate()'s run, summary included."""
+    from seakeep.sim import Simulator, StepLog
+
+    run, _ = logged
+    v = default_vessel(forward_speed=U)
+    sea = Sea.jonswap(hs=2.0, tp=10.0)
+    from seakeep.sim.simulate import _realize
+
+    rz = _realize(v, sea, rng=None, seed=7, n_components=200)
+    sim = Simulator(v, rz, 0.05)
+    tabs = [np.radians([4.0, 6.0])]
+    with StepLog(sim, [McapRecorder(tmp_path / "steps.mcap")], sea=sea, seed=7, n_components=200) as log:
+        st = sim.state
+        for k in range(run.sizes["time"]):
+            last = k == run.sizes["time"] - 1
+            log.add(st, None if last else tabs)
+            if not last:
+                st = sim.step(tabs)
+    back = read_log(tmp_path / "steps.mcap")
+    for name in ("position", "velocity", "acceleration", "force", "wave_elevation", "actuator",
+                 "vertical_acceleration", "msi", "msdv"):
+        np.testing.assert_allclose(back[name].values, run[name].values, rtol=0, atol=1e-12, err_msg=name)
+    np.testing.assert_array_equal(back["command"].values[:-1], run["command"].values[:-1])
