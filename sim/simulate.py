@@ -243,25 +243,28 @@ def simulate(vessel, sea, *, duration: float, dt: float, seed: int | None = None
             pos, vel, acc, force = (np.zeros((nt, n)) for _ in range(4))
             st = sim.state
             bar = _bar(progress, nt)
-            done = 0
-            for k in range(nt):
-                pos[k], vel[k], acc[k], force[k] = st["position"], st["velocity"], st["acceleration"], st["force"]
-                if n_act:
-                    act[k] = np.concatenate(st["actuators"])
-                if k == nt - 1:
-                    break
-                u = controller(st)
-                if n_act:
-                    cmd[k] = np.concatenate([np.atleast_1d(np.asarray(c, float)) for c in u])
-                if k + 1 - done >= log.block:  # hand a block to the sinks while the run goes on
-                    log.columns(t, pos, vel, acc, force, act, cmd, done, k + 1)
-                    done = k + 1
-                st = sim.step(u)
+            done = filled = 0
+            try:
+                for k in range(nt):
+                    pos[k], vel[k], acc[k], force[k] = st["position"], st["velocity"], st["acceleration"], st["force"]
+                    if n_act:
+                        act[k] = np.concatenate(st["actuators"])
+                    filled = k + 1
+                    if k == nt - 1:
+                        break
+                    u = controller(st)
+                    if n_act:
+                        cmd[k] = np.concatenate([np.atleast_1d(np.asarray(c, float)) for c in u])
+                    if k + 1 - done >= log.block:  # hand a block to the sinks while the run goes on
+                        log.columns(t, pos, vel, acc, force, act, cmd, done, k + 1)
+                        done = k + 1
+                    st = sim.step(u)
+                    if bar is not None:
+                        bar.update()
+            finally:  # also on an exception or Ctrl-C: the sinks get every sample reached
                 if bar is not None:
-                    bar.update()
-            if bar is not None:
-                bar.close()
-            log.columns(t, pos, vel, acc, force, act, cmd, done, nt)
+                    bar.close()
+                log.columns(t, pos, vel, acc, force, act, cmd, done, filled)
         if log.eta is not None:  # computed block by block for the sinks
             eta = log.eta
         else:

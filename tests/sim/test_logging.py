@@ -277,3 +277,36 @@ def test_a_run_through_the_step_api_logs_as_simulate_does(logged, tmp_path):
                  "vertical_acceleration", "msi", "msdv"):
         np.testing.assert_allclose(back[name].values, run[name].values, rtol=0, atol=1e-12, err_msg=name)
     np.testing.assert_array_equal(back["command"].values[:-1], run["command"].values[:-1])
+
+
+def test_a_run_stopped_by_an_exception_leaves_finished_files(tmp_path):
+    """A controller that raises at t = 12 s: the exception reaches the caller, and both files are
+    finished — the MCAP has its summary and indexes (mcap's indexed reader opens it) and every
+    sample up to the stop (not only the full blocks), the .rrd its footer (`rerun rrd verify`)."""
+    import os
+    import shutil
+    import subprocess
+
+    from mcap.reader import make_reader
+
+    from seakeep.sim import RerunRecorder
+
+    v = default_vessel(forward_speed=U)
+
+    def controller(state):
+        if state["time"] >= 12.0:
+            raise RuntimeError("controller failed")
+        return [np.radians([5.0, 5.0])]
+
+    with pytest.raises(RuntimeError, match="controller failed"):
+        simulate(v, Sea.jonswap(hs=2.0, tp=10.0), duration=30.0, dt=0.05, seed=3, controller=controller,
+                 recorders=[McapRecorder(tmp_path / "stop.mcap"), RerunRecorder(tmp_path / "stop.rrd")])
+    with open(tmp_path / "stop.mcap", "rb") as f:
+        assert make_reader(f).get_summary() is not None
+    with pytest.warns(SeakeepWarning, match="incomplete"):
+        back = read_log(tmp_path / "stop.mcap")
+    assert back.sizes["time"] == 241  # every sample reached, 0 … 12 s (the state at 12 s is logged, then the raise)
+    assert back["time"].values[-1] == pytest.approx(12.0)
+    out = subprocess.run([shutil.which("rerun"), "rrd", "verify", str(tmp_path / "stop.rrd")], capture_output=True,
+                         text=True, env={**os.environ, "CI": "true"}, timeout=120)
+    assert out.returncode == 0, out.stderr
