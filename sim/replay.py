@@ -64,11 +64,16 @@ def read_log(path) -> xr.Dataset:
     header = json.loads(meta["seakeep.run"]["header"])
     attrs = json.loads(meta["seakeep.run"]["attrs"])
     dofs, inputs, points = header["dofs"], header["actuator_inputs"], header["points"]
-    n = min(len(r) for t, r in rows.items() if t != "/vessel/pose" and (t not in ("/actuators", "/controller") or inputs))
+    terms = header.get("reward_terms", [])
+    present = {t for t in rows if t != "/vessel/pose" and (t not in ("/actuators", "/controller") or inputs)
+               and (t != "/reward" or terms)}
+    n = min(len(rows[t]) for t in present)
     keys = {"position": dofs, "velocity": dofs, "acceleration": dofs, "force": dofs, "wave_elevation": None,
-            "actuator": inputs, "command": inputs, "vertical_acceleration": list(points)}
+            "actuator": inputs, "command": inputs, "vertical_acceleration": list(points), "reward": terms}
     data = {}
     for topic, (_, cols) in TOPICS.items():
+        if topic == "/reward" and not terms:
+            continue
         for c in cols:
             msgs = rows[topic][:n]
             k = keys[c]
@@ -78,7 +83,8 @@ def read_log(path) -> xr.Dataset:
                 data[c] = (("time", "actuator_input"), np.zeros((n, 0)))
             else:
                 dim = {"position": "dof", "velocity": "dof", "acceleration": "dof", "force": "dof",
-                       "actuator": "actuator_input", "command": "actuator_input", "vertical_acceleration": "point"}[c]
+                       "actuator": "actuator_input", "command": "actuator_input", "vertical_acceleration": "point",
+                       "reward": "reward_term"}[c]
                 data[c] = (("time", dim), np.array([[m[_OUT.get(c, c)][name] for name in k] for m in msgs], float)
                            .reshape(n, len(k)))
     t = np.array([m["time"] for m in rows["/motions"][:n]], float)
@@ -92,7 +98,8 @@ def read_log(path) -> xr.Dataset:
         warnings.warn(f"{path}: the log is incomplete (cut short or damaged); recovered {n}{total} samples "
                       f"({t[-1] if n else 0.0:.6g} s of simulated time) from its complete chunks.", SeakeepWarning,
                       stacklevel=2)
-    return xr.Dataset(data, coords={"time": t, "dof": dofs, "actuator_input": inputs, "point": list(points),
+    extra = {"reward_term": terms} if terms else {}
+    return xr.Dataset(data, coords={"time": t, "dof": dofs, "actuator_input": inputs, "point": list(points), **extra,
                                     "point_x": ("point", [float(v[0]) for v in points.values()]),
                                     "point_y": ("point", [float(v[1]) for v in points.values()])}, attrs=attrs)
 

@@ -324,31 +324,40 @@ class StepLog:
     sea, seed, n_components
         What the realization was drawn from (written into the log's configuration, so that a
         replay can rebuild it).
+    reward_terms
+        Names of the reward columns given to :meth:`add` (an env's reward and its terms).
 
     Call :meth:`add` with each state (and the command then applied), and :meth:`close` at the
     end (or use it as a context manager: an exception closes the files with what was logged).
     """
 
-    def __init__(self, simulator, recorders, *, points=None, sea=None, seed=None, n_components: int = 0):
+    def __init__(self, simulator, recorders, *, points=None, sea=None, seed=None, n_components: int = 0,
+                 reward_terms=()):
         v = simulator.vessel
         self._dt = float(simulator.disc.dt)
         self._pts = points if points is not None else {"bow": (0.4 * v.length, 0.0), "origin": (0.0, 0.0)}
         names = [nm for a in v.actuators for nm in a.names]
         attrs = _run_attrs(v, dt=self._dt, memory=simulator.disc.n_memory > 0, seed=seed, n_samples=-1,
                            controlled=True, n_components=n_components)
+        self._terms = tuple(reward_terms)
         self._log = _Log(recorders, v, simulator.realization, self._pts, names, attrs, sea=sea,
-                         duration=float("nan"), n_components=n_components)
+                         duration=float("nan"), n_components=n_components, reward_terms=self._terms)
         self._rows = []
+        self._rewards = []
         self._vacc = []
         self._n_act = len(names)
 
-    def add(self, state, command=None) -> None:
-        """One sample: a :attr:`Simulator.state` and the command given for the step after it."""
+    def add(self, state, command=None, reward=None) -> None:
+        """One sample: a :attr:`Simulator.state`, the command given for the step after it, and
+        the reward terms (in ``reward_terms`` order; NaN where not given)."""
         cmd = (np.zeros(self._n_act) if command is None else
                np.concatenate([np.atleast_1d(np.asarray(c, float)) for c in command]))
         act = np.concatenate(state["actuators"]) if self._n_act else np.zeros(0)
         self._rows.append((state["time"], state["position"], state["velocity"], state["acceleration"],
                            state["force"], act, cmd))
+        if self._terms:
+            self._rewards.append(np.full(len(self._terms), np.nan) if reward is None else
+                                 np.asarray(reward, float).reshape(len(self._terms)))
         if len(self._rows) >= self._log.block:
             self._flush()
 
@@ -356,10 +365,11 @@ class StepLog:
         if not self._rows:
             return
         t, pos, vel, acc, force, act, cmd = (np.array(c, float) for c in zip(*self._rows))
-        self._rows = []
+        rew = np.array(self._rewards, float) if self._terms else None
+        self._rows, self._rewards = [], []
         k = t.size
         self._log.eta = None
-        self._log.columns(t, pos, vel, acc, force, act.reshape(k, -1), cmd.reshape(k, -1), 0, k)
+        self._log.columns(t, pos, vel, acc, force, act.reshape(k, -1), cmd.reshape(k, -1), 0, k, reward=rew)
         self._vacc.append(np.stack([point_vertical(acc, self._log.vessel.dofs, p) for p in self._pts.values()], 1))
 
     def close(self, *, complete: bool = True) -> None:
@@ -388,7 +398,7 @@ class _Log:
     block = 2000
 
     def __init__(self, recorders, vessel, realization, points, names, attrs, *, sea, duration, n_components,
-                 notes=()):
+                 notes=(), reward_terms=()):
         self.recorders = tuple(recorders)
         self.vessel, self.realization, self.points = vessel, realization, points
         self._started = []
@@ -409,12 +419,13 @@ class _Log:
                            points={k: (float(v[0]), float(v[1])) for k, v in points.items()}, dt=attrs["dt"],
                            attrs=attrs, config=config, notes=notes,
                            mesh=vessel.hull.mesh() if vessel.hull is not None else None,
-                           wave_field=None if realization is None else realization.surface)
+                           wave_field=None if realization is None else realization.surface,
+                           reward_terms=tuple(reward_terms))
         for r in self.recorders:
             r.start(header)
             self._started.append(r)
 
-    def columns(self, t, pos, vel, acc, force, act, cmd, k0, k1):
+    def columns(self, t, pos, vel, acc, force, act, cmd, k0, k1, reward=None):
         """Hand samples k0 … k1 − 1 to the sinks; fills ``self.eta`` there (the run's elevation,
         computed once)."""
         if not self.recorders or k1 <= k0:
@@ -428,6 +439,8 @@ class _Log:
         block = {"time": t[sl], "position": pos[sl], "velocity": vel[sl], "acceleration": acc[sl],
                  "force": force[sl], "wave_elevation": eta, "actuator": act[sl], "command": cmd[sl],
                  "vertical_acceleration": vacc}
+        if reward is not None:
+            block["reward"] = reward[sl]
         for r in self.recorders:
             r.write(block)
 

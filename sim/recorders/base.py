@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-__all__ = ["RunHeader", "Recorder", "CHANNELS"]
+__all__ = ["RunHeader", "Recorder", "CHANNELS", "OPTIONAL"]
 
 #: Column names of a block, with their axes after ``time``, and units.
 CHANNELS = {
@@ -25,6 +25,9 @@ CHANNELS = {
     "vertical_acceleration": ("point", "m/s^2"),
 }
 
+#: Channels a block may carry besides :data:`CHANNELS` (when the header names their axis).
+OPTIONAL = {"reward": ("reward_term", "1 (an env's reward and its terms, per step)")}
+
 
 @dataclass(frozen=True)
 class RunHeader:
@@ -36,7 +39,7 @@ class RunHeader:
     ``mesh`` the hull's (vertices (V, 3) [m], triangles (F, 3)) in the vessel frame, or None;
     ``notes`` the warnings raised while the run was set up; ``wave_field`` η(t (F,), x (V,),
     y (V,)) → (F, V) [m] at vessel-frame points (the realization's ``surface``), or None in
-    calm water.
+    calm water; ``reward_terms`` the names of the reward columns (an env's), or ().
     """
 
     dofs: tuple
@@ -48,6 +51,7 @@ class RunHeader:
     mesh: tuple | None = None
     notes: tuple = ()
     wave_field: object = None
+    reward_terms: tuple = ()
 
 
 class Recorder:

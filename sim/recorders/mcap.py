@@ -9,6 +9,7 @@ schemas' descriptions), ``log_time`` = ``publish_time`` = simulated time in ns:
 - ``/actuators`` (``seakeep.Actuators``): ``actuator`` (the deflection) keyed by actuator input;
 - ``/controller`` (``seakeep.ControllerOutput``): ``command`` keyed by actuator input;
 - ``/comfort`` (``seakeep.VerticalAcceleration``): ``vertical_acceleration`` keyed by point;
+- ``/reward`` (``seakeep.Reward``, an env's runs only): the reward and its terms, keyed by name;
 - ``/vessel/pose`` (``foxglove.FrameTransform``): the vessel frame in the ``world`` frame
   (heave as z; roll, pitch, yaw as a quaternion), for Foxglove's 3D panel;
 - ``/vessel/hull`` (``foxglove.SceneUpdate``, once): the hull mesh, frame-locked to the vessel;
@@ -41,6 +42,7 @@ TOPICS = {"/motions": ("seakeep.Motions", ("position", "velocity", "acceleration
           "/actuators": ("seakeep.Actuators", ("actuator",)),
           "/controller": ("seakeep.ControllerOutput", ("command",)),
           "/comfort": ("seakeep.VerticalAcceleration", ("vertical_acceleration",)),
+          "/reward": ("seakeep.Reward", ("reward",)),
           "/vessel/pose": ("foxglove.FrameTransform", ())}
 
 _DESCRIPTION = {
@@ -53,6 +55,7 @@ _DESCRIPTION = {
     "actuator": "actuator deflection per input: rad (trim tabs: positive trailing edge down)",
     "command": "the controller's output per actuator input: rad (the commanded deflection; 0 open loop)",
     "vertical_acceleration": "vertical acceleration at named points of the hull: m/s^2, positive up",
+    "reward": "the env's reward and its terms at this step (dimensionless; see seakeep.envs)",
 }
 _OUT = {"wave_elevation": "elevation"}
 
@@ -180,11 +183,14 @@ class McapRecorder(Recorder):
         self._file = McapFile(self.path, library=f"seakeep {seakeep.__version__}", chunk_size=self.chunk_size)
         keys = {"position": header.dofs, "velocity": header.dofs, "acceleration": header.dofs,
                 "force": header.dofs, "wave_elevation": None, "actuator": header.actuator_inputs,
-                "command": header.actuator_inputs, "vertical_acceleration": tuple(header.points)}
+                "command": header.actuator_inputs, "vertical_acceleration": tuple(header.points),
+                "reward": tuple(header.reward_terms)}
         self._keys = keys
         self._channels, self._templates = {}, {}
         for topic, (name, cols) in TOPICS.items():
             if topic in ("/actuators", "/controller") and not header.actuator_inputs:
+                continue
+            if topic == "/reward" and not header.reward_terms:
                 continue
             schema = _frame_transform_schema() if topic == "/vessel/pose" else _schema(name, cols, keys)
             sid = self._file.schema(name, json.dumps(schema).encode())
@@ -192,7 +198,8 @@ class McapRecorder(Recorder):
             self._templates[topic] = _POSE if topic == "/vessel/pose" else _template(topic, cols, keys)
         self._file.metadata("seakeep.run", {
             "header": json.dumps({"dofs": list(header.dofs), "actuator_inputs": list(header.actuator_inputs),
-                                  "points": {k: list(v) for k, v in header.points.items()}, "dt": header.dt}),
+                                  "points": {k: list(v) for k, v in header.points.items()}, "dt": header.dt,
+                                  "reward_terms": list(header.reward_terms)}),
             "attrs": json.dumps(header.attrs), "config": json.dumps(header.config),
             "version": seakeep.__version__})
         # the header first (a file cut early still has it); then, once at t = 0, the hull mesh

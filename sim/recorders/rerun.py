@@ -5,7 +5,7 @@ Entities (timeline ``time``, ns of simulated time; units in each series' legend 
 - ``motions/{position,velocity,acceleration,force}/<DOF>`` — scalars [m, rad, …];
 - ``waves/elevation`` — η at the vessel-frame origin [m];
 - ``actuators/deflection/<input>``, ``controller/command/<input>`` [rad];
-- ``comfort/vertical_acceleration/<point>`` [m/s²];
+- ``comfort/vertical_acceleration/<point>`` [m/s²]; ``reward/<term>`` (an env's runs);
 - ``world/vessel`` — the pose (heave as z, roll/pitch/yaw as a quaternion), with the hull mesh
   ``world/vessel/hull`` under it; ``world/waves`` — a 60 m × 30 m patch of the wave surface
   around the vessel at 4 Hz (vessel-frame x forward, z up);
@@ -49,6 +49,8 @@ def blueprint(header: RunHeader):
              rrb.TimeSeriesView(name="Waves and comfort", origin="/", contents=["+ /waves/**", "+ /comfort/**"])]
     if header.actuator_inputs:
         plots.append(rrb.TimeSeriesView(name="Trim tabs", origin="/", contents=["+ /actuators/**", "+ /controller/**"]))
+    if header.reward_terms:
+        plots.append(rrb.TimeSeriesView(name="Reward", origin="/reward"))
     return rrb.Blueprint(
         rrb.Horizontal(
             rrb.Vertical(rrb.Spatial3DView(name="Vessel", origin="/world"),
@@ -118,6 +120,8 @@ class RerunRecorder(Recorder):
             rec.log(f"controller/command/{name}", rr.SeriesLines(names=f"{name} command [rad]"), static=True)
         for p in header.points:
             rec.log(f"comfort/vertical_acceleration/{p}", rr.SeriesLines(names=f"{p} [m/s^2]"), static=True)
+        for name in header.reward_terms:
+            rec.log(f"reward/{name}", rr.SeriesLines(names=name), static=True)
         rec.log("config", rr.TextDocument(json.dumps(header.config, indent=2, default=str)), static=True)
         if self.waves and header.wave_field is not None:
             (x0, x1), (y0, y1), (nx, ny) = PATCH["x"], PATCH["y"], PATCH["n"]
@@ -156,6 +160,10 @@ class RerunRecorder(Recorder):
         for i, p in enumerate(h.points):
             rec.send_columns(f"comfort/vertical_acceleration/{p}", indexes=tcol,
                              columns=rr.Scalars.columns(scalars=x[:, i]))
+        if "reward" in block:
+            x = np.asarray(block["reward"], float)
+            for i, name in enumerate(h.reward_terms):
+                rec.send_columns(f"reward/{name}", indexes=tcol, columns=rr.Scalars.columns(scalars=x[:, i]))
         x = np.asarray(block["position"], float)
         get = {d: x[:, h.dofs.index(d)] if d in h.dofs else np.zeros(t.size) for d in _UNITS}
         trans = np.column_stack([get["Surge"], get["Sway"], get["Heave"]])

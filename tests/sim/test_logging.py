@@ -254,7 +254,8 @@ def test_rrd_values_are_the_runs(recorded):
 
 def test_a_run_through_the_step_api_logs_as_simulate_does(logged, tmp_path):
     """StepLog (the envs' way): the same vessel, sea, seed and commands stepped by hand and logged
-    read back equal to simulate()'s run, summary included."""
+    read back equal to simulate()'s run, summary included; the reward terms given per step come
+    back on their own channel."""
     from seakeep.sim import Simulator, StepLog
 
     run, _ = logged
@@ -265,11 +266,12 @@ def test_a_run_through_the_step_api_logs_as_simulate_does(logged, tmp_path):
     rz = _realize(v, sea, rng=None, seed=7, n_components=200)
     sim = Simulator(v, rz, 0.05)
     tabs = [np.radians([4.0, 6.0])]
-    with StepLog(sim, [McapRecorder(tmp_path / "steps.mcap")], sea=sea, seed=7, n_components=200) as log:
+    with StepLog(sim, [McapRecorder(tmp_path / "steps.mcap")], sea=sea, seed=7, n_components=200,
+                 reward_terms=("reward", "heave")) as log:
         st = sim.state
         for k in range(run.sizes["time"]):
             last = k == run.sizes["time"] - 1
-            log.add(st, None if last else tabs)
+            log.add(st, None if last else tabs, reward=(-st["position"][0] ** 2, st["position"][0]))
             if not last:
                 st = sim.step(tabs)
     back = read_log(tmp_path / "steps.mcap")
@@ -277,6 +279,9 @@ def test_a_run_through_the_step_api_logs_as_simulate_does(logged, tmp_path):
                  "vertical_acceleration", "msi", "msdv"):
         np.testing.assert_allclose(back[name].values, run[name].values, rtol=0, atol=1e-12, err_msg=name)
     np.testing.assert_array_equal(back["command"].values[:-1], run["command"].values[:-1])
+    np.testing.assert_allclose(back["reward"].sel(reward_term="heave").values, run["position"].values[:, 0],
+                               rtol=0, atol=1e-12)  # the reward channel: the /reward topic
+    assert list(back["reward_term"].values) == ["reward", "heave"]
 
 
 def test_a_run_stopped_by_an_exception_leaves_finished_files(tmp_path):
