@@ -79,11 +79,12 @@ class TrimTabs:
 
     def advance(self, state, command, dt: float) -> np.ndarray:
         """Deflections after one step toward ``command`` [rad] (None: hold the last command…
-        i.e. keep the present deflections): servo lag exp(−dt/τ), rate and deflection limits."""
+        i.e. keep the present deflections): servo lag exp(−dt/τ), rate and deflection limits.
+        ``state`` (2,) or a batch (..., 2), ``command`` broadcast to it."""
         s = np.asarray(state, float)
         if command is None:
             return s.copy()
-        cmd = np.clip(np.asarray(command, float).reshape(2), 0.0, self.max_deflection)
+        cmd = np.clip(np.broadcast_to(np.asarray(command, float), s.shape), 0.0, self.max_deflection)
         step = (cmd - s) * (1.0 - math.exp(-dt / self.time_constant))
         step = np.clip(step, -self.rate_limit * dt, self.rate_limit * dt)
         return np.clip(s + step, 0.0, self.max_deflection)
@@ -102,11 +103,12 @@ class TrimTabs:
         return self.x_transom - self.chord + 0.6 * self.beam + self.chord * (1 - sigma)
 
     def force(self, state, *, forward_speed: float, dofs, rho: float = 1025.0) -> np.ndarray:
-        """Generalised force on ``dofs``: heave Σ L, roll Σ y L, pitch −x Σ L (vessel frame)."""
+        """Generalised force on ``dofs``: heave Σ L, roll Σ y L, pitch −x Σ L (vessel frame);
+        ``state`` (2,) or a batch (..., 2) → (n,) or (..., n)."""
         lift = self.lift(state, forward_speed=forward_speed, rho=rho)
-        comp = {"Heave": float(lift.sum()), "Roll": float(np.dot(self.y, lift)),
-                "Pitch": float(-self.x_lift * lift.sum())}
-        return np.array([comp.get(d, 0.0) for d in dofs])
+        total = lift.sum(axis=-1)
+        comp = {"Heave": total, "Roll": lift @ np.asarray(self.y, float), "Pitch": -self.x_lift * total}
+        return np.stack([comp.get(d, np.zeros_like(total)) for d in dofs], axis=-1)
 
 
 def default_trim_tabs(hull) -> TrimTabs:

@@ -1,0 +1,109 @@
+"""N copies of one vessel stepped together: the batched step API of the vector env.
+
+Each copy has its own waves (its own realization, the same number of components), actuator
+states and time; all share the vessel's exact discretisation, so a step is one (N, ns) × (ns, ns)
+product, the wave forces one (N, C) complex exponential and a contraction. Step by step it is
+:class:`~seakeep.sim.Simulator` on each copy (``tests/sim/test_batch.py``: equal to 1e-12).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from seakeep.errors import ComputationError, InputError
+from seakeep.sim.integrate import discretise, wave_forcing
+
+__all__ = ["BatchSimulator"]
+
+
+class BatchSimulator:
+    """``n`` copies of ``vessel`` stepped at ``dt`` [s].
+
+    Attributes (read-only views; (N, …))
+    ------------------------------------
+    time (N,) [s], position, velocity, acceleration, force (N, n), actuators (N, m) — the
+    deflections of every actuator input, in the vessel's actuator order.
+    """
+
+    def __init__(self, vessel, dt: float, n: int, *, n_components: int, memory: bool = True):
+        if int(n) < 1:
+            raise InputError(f"n must be >= 1 copies; got {n!r}.")
+        self.vessel = vessel
+        self.disc = discretise(vessel, dt, memory=memory)
+        self.n = int(n)
+        self._dt = float(dt)
+        nd = len(vessel.dofs)
+        self._c = int(n_components)
+        self._fx = np.zeros((self.n, self._c, nd), complex)
+        self._we = np.zeros((self.n, self._c))
+        self._rho = float(vessel.hydro["rho"])
+        self._sizes = [a.n_inputs for a in vessel.actuators]
+        self._split = np.cumsum(self._sizes)[:-1]
+        self.time = np.zeros(self.n)
+        self.z = np.zeros((self.n, self.disc.phi.shape[0]))
+        self.act = np.zeros((self.n, sum(self._sizes)))
+        self._f_now = np.zeros((self.n, nd))
+        self._phit, self._g0t, self._g1t = self.disc.phi.T, self.disc.gamma0.T, self.disc.gamma1.T
+
+    # -- waves and forces ------------------------------------------------------------------
+    def set_waves(self, i: int, realization) -> None:
+        """Copy ``i`` sails in ``realization`` (None: calm water) from now on."""
+        fx, we = wave_forcing(self.vessel, realization)
+        if fx.shape[0] not in (0, self._c):
+            raise InputError(f"realization with {fx.shape[0]} components for a batch of {self._c}; draw it with "
+                             f"n_components={self._c}.")
+        self._fx[i] = fx if fx.shape[0] else 0.0
+        self._we[i] = we if we.size else 0.0
+
+    def _wave(self, t, idx=slice(None)) -> np.ndarray:
+        return np.einsum("nc,ncd->nd", np.exp(1j * t[:, None] * self._we[idx]), self._fx[idx]).real
+
+    def _act_force(self, act) -> np.ndarray:
+        f = np.zeros((act.shape[0], len(self.vessel.dofs)))
+        for a, s in zip(self.vessel.actuators, np.split(act, self._split, axis=1)):
+            f = f + a.force(s, forward_speed=self.vessel.forward_speed, dofs=self.vessel.dofs, rho=self._rho)
+        return f
+
+    # -- reset and step ----------------------------------------------------------------------
+    def reset(self, idx) -> None:
+        """Copies ``idx`` (indices or a boolean mask) back to rest at t = 0, actuators at 0."""
+        idx = np.flatnonzero(np.asarray(idx)) if np.asarray(idx).dtype == bool else np.asarray(idx, int)
+        self.time[idx] = 0.0
+        self.z[idx] = 0.0
+        self.act[idx] = 0.0
+        self._f_now[idx] = self._wave(self.time[idx], idx) + self._act_force(self.act[idx])
+
+    def step(self, commands) -> None:
+        """Advance every copy one step with ``commands`` (N, m) [rad] (the actuators' inputs)."""
+        cmd = np.asarray(commands, float).reshape(self.n, -1)
+        new = np.concatenate([a.advance(s, c, self._dt) for a, s, c in
+                              zip(self.vessel.actuators, np.split(self.act, self._split, axis=1),
+                                  np.split(cmd, self._split, axis=1))], axis=1) if self._sizes else self.act
+        f_act0 = self._act_force(self.act)  # held over the step (zero-order hold), as Simulator does
+        fw0 = self._f_now - f_act0
+        t1 = self.time + self._dt
+        fw1 = self._wave(t1)
+        z = self.z @ self._phit + (fw0 + f_act0) @ self._g0t + (fw1 + f_act0) @ self._g1t
+        if not np.all(np.isfinite(z)):
+            bad = int(np.flatnonzero(~np.all(np.isfinite(z), axis=1))[0])
+            raise ComputationError(f"copy {bad} of the batch diverged at t = {t1[bad]:.4g} s (non-finite state).")
+        self.z, self.time, self.act = z, t1, new
+        self._f_now = fw1 + self._act_force(self.act)
+
+    # -- state --------------------------------------------------------------------------------
+    @property
+    def position(self):
+        return self.z[:, :self.disc.n]
+
+    @property
+    def velocity(self):
+        return self.z[:, self.disc.n:2 * self.disc.n]
+
+    @property
+    def acceleration(self):
+        d = self.disc
+        return self.z @ d.a[d.n:2 * d.n].T + self._f_now @ d.b[d.n:2 * d.n].T
+
+    @property
+    def force(self):
+        return self._f_now
