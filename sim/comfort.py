@@ -24,7 +24,7 @@ from scipy.special import ndtr
 
 from seakeep.errors import InputError
 
-__all__ = ["msi", "wf_response", "wf_weighted", "msdv"]
+__all__ = ["msi", "wf_response", "wf_weighted", "msdv", "WfFilter", "RunningMSI"]
 
 G = 9.81
 
@@ -71,3 +71,95 @@ def msdv(acceleration, dt: float) -> float:
     """MSDV = (∫ a_w² dt)^½ [m/s^1.5] of the record (ISO 2631-1)."""
     aw = wf_weighted(acceleration, dt)
     return float(math.sqrt(np.sum(aw**2) * dt))
+
+
+def _wf_sections():
+    """The Wf weighting as four analogue biquads (b, a) in s [rad/s] (the factors of wf_response)."""
+    w1, w2 = 2 * math.pi * 0.08, 2 * math.pi * 0.63
+    w4, q4 = 2 * math.pi * 0.25, 0.86
+    w5, q5, w6, q6 = 2 * math.pi * 0.0625, 0.8, 2 * math.pi * 0.1, 0.8
+    return [([1.0, 0.0, 0.0], [1.0, math.sqrt(2) * w1, w1 * w1]),
+            ([0.0, 0.0, 1.0], [1.0 / w2**2, math.sqrt(2) / w2, 1.0]),
+            ([0.0, 0.0, 1.0], [1.0 / w4**2, 1.0 / (q4 * w4), 1.0]),
+            ([1.0, w5 / q5, w5**2], [1.0, w6 / q6, w6**2])]
+
+
+class WfFilter:
+    """The ISO 2631-1 Wf weighting as a causal digital filter, sample by sample, for a batch of
+    signals: the analogue biquads of :func:`wf_response` by the bilinear transform at 1/dt
+    (their corners, ≤ 0.63 Hz, are far below the Nyquist frequency of a control step).
+
+    ``WfFilter(dt, n)``; ``step(a)`` with a (n,) [m/s²] returns a_w (n,); ``reset(mask)``.
+    """
+
+    def __init__(self, dt: float, n: int = 1):
+        from scipy.signal import bilinear
+
+        fs = 1.0 / float(dt)
+        sos = []
+        for b, a in _wf_sections():
+            bz, az = bilinear(b, a, fs=fs)
+            sos.append(np.concatenate([bz / az[0], az / az[0]]))
+        self.sos = np.array(sos)  # (4, 6): b0 b1 b2 1 a1 a2
+        self.state = np.zeros((int(n), len(sos), 2))
+
+    def reset(self, mask=None) -> None:
+        if mask is None:
+            self.state[:] = 0.0
+        else:
+            self.state[np.asarray(mask)] = 0.0
+
+    def step(self, a) -> np.ndarray:
+        x = np.asarray(a, float).reshape(self.state.shape[0])
+        for k, (b0, b1, b2, _, a1, a2) in enumerate(self.sos):  # direct form II transposed
+            z = self.state[:, k]
+            y = b0 * x + z[:, 0]
+            z0 = b1 * x - a1 * y + z[:, 1]
+            z[:, 1] = b2 * x - a2 * y
+            z[:, 0] = z0
+            x = y
+        return x
+
+
+class RunningMSI:
+    """MSI [%] of a record as it grows, in O(1) a sample, for a batch of records.
+
+    The formula of :func:`msi` needs the mean |a| and the mean frequency
+    ω_e = (∫ω²S dω / ∫S dω)^½ — by Parseval (var ȧ / var a)^½, with ȧ by finite differences — so
+    running sums give it (the mean removed at the end, as :func:`msi` does; |a − ā| taken as
+    |a| − its mean's share, exact when the record's mean is 0, as accelerations' is).
+    """
+
+    def __init__(self, dt: float, n: int = 1, *, g: float = G):
+        self.dt, self.g = float(dt), float(g)
+        self._s = np.zeros((int(n), 5))  # count, Σa, Σa², Σ|a|, Σ(Δa)²
+        self._last = np.zeros(int(n))
+
+    def reset(self, mask=None) -> None:
+        idx = slice(None) if mask is None else np.asarray(mask)
+        self._s[idx] = 0.0
+        self._last[idx] = 0.0
+
+    def update(self, a) -> None:
+        a = np.asarray(a, float).reshape(self._last.shape)
+        s = self._s
+        first = s[:, 0] == 0
+        s[:, 4] += np.where(first, 0.0, (a - self._last) ** 2)
+        s[:, 0] += 1
+        s[:, 1] += a
+        s[:, 2] += a * a
+        s[:, 3] += np.abs(a)
+        self._last = a
+
+    def value(self) -> np.ndarray:
+        """MSI [%] of each record so far (0 for fewer than 8 samples)."""
+        n, sa, sa2, sabs, sd2 = self._s.T
+        with np.errstate(divide="ignore", invalid="ignore"):
+            mean = sa / n
+            var = sa2 / n - mean**2
+            mean_abs = sabs / n - np.abs(mean)
+            we = np.sqrt((sd2 / np.maximum(n - 1, 1)) / self.dt**2 / var)
+            mu = -0.819 + 2.32 * np.log10(we) ** 2
+            z = (np.log10(mean_abs / self.g) - mu) / 0.4
+            out = 100.0 * ndtr(z)
+        return np.where((n >= 8) & (var > 0) & (mean_abs > 0), out, 0.0)

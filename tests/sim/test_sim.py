@@ -415,3 +415,24 @@ def test_common_frequencies_share_the_components_and_keep_each_run_exact(vessels
     one = simulate(v, None, realization=rz, duration=30.0, dt=0.05)
     np.testing.assert_allclose(many["position"].values[1], one["position"].values,
                                atol=1e-12 * np.abs(one["position"].values).max())
+
+
+def test_online_wf_filter_and_running_msi_match_the_offline_measures():
+    """The digital Wf filter's steady amplitude for sinusoids at 0.1–0.5 Hz is |Wf(f)| within 1 %
+    (the bilinear transform at 20 Hz), and the O(1) running MSI of a 10-minute irregular record
+    equals msi() of the whole record within 1 % of its value."""
+    from seakeep.sim.comfort import RunningMSI, WfFilter, msi, wf_response
+
+    dt = 0.05
+    t = np.arange(0, 400, dt)
+    for f in (0.1, 0.16, 0.3, 0.5):
+        w = WfFilter(dt, 2)
+        y = np.array([w.step(np.full(2, x)) for x in np.sin(2 * math.pi * f * t)])
+        assert np.abs(y[t.size // 2:, 1]).max() == pytest.approx(abs(wf_response(f)), rel=0.01)
+    rng = np.random.default_rng(1)
+    t = np.arange(0, 600, dt)
+    a = 0.3 * sum(rng.uniform(0.2, 1) * np.sin(w * t + rng.uniform(0, 6)) for w in rng.uniform(0.5, 2.0, 30))
+    r = RunningMSI(dt, 1)
+    for x in a:
+        r.update(x)
+    assert r.value()[0] == pytest.approx(msi(a, dt), rel=0.01)
