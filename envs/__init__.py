@@ -1,6 +1,25 @@
 """seakeep.envs — gymnasium ride-control environments and reference controllers.
 
-Empty until the envs issue lands; it may import every other part.
+Public names
+------------
+TrimTabEnv, TrimTabVectorEnv
+    ``seakeep/TrimTab-v0``: trim-tab ride control of the built-in 40 m craft in head seas,
+    single and natively vectorised (registered on import; ``gymnasium.make("seakeep/TrimTab-v0")``,
+    ``gymnasium.make_vec(..., vectorization_mode="vector_entry_point")``).
+
+It may import every other part.
 """
 
-__all__: list[str] = []
+import gymnasium as gym
+
+from seakeep.envs.trimtab import TrimTabEnv
+from seakeep.envs.vector import TrimTabVectorEnv
+
+__all__ = ["TrimTabEnv", "TrimTabVectorEnv"]
+
+#: steps of 0.05 s in an episode: 120 s
+MAX_EPISODE_STEPS = 2400
+
+if "seakeep/TrimTab-v0" not in gym.registry:
+    gym.register(id="seakeep/TrimTab-v0", entry_point="seakeep.envs.trimtab:TrimTabEnv",
+                 vector_entry_point="seakeep.envs.vector:TrimTabVectorEnv", max_episode_steps=MAX_EPISODE_STEPS)

@@ -84,10 +84,10 @@ class TrimTabs:
         s = np.asarray(state, float)
         if command is None:
             return s.copy()
-        cmd = np.clip(np.broadcast_to(np.asarray(command, float), s.shape), 0.0, self.max_deflection)
-        step = (cmd - s) * (1.0 - math.exp(-dt / self.time_constant))
-        step = np.clip(step, -self.rate_limit * dt, self.rate_limit * dt)
-        return np.clip(s + step, 0.0, self.max_deflection)
+        top, most = self.max_deflection, self.rate_limit * dt
+        cmd = np.minimum(np.maximum(np.asarray(command, float), 0.0), top)
+        step = np.minimum(np.maximum((cmd - s) * (1.0 - math.exp(-dt / self.time_constant)), -most), most)
+        return np.minimum(np.maximum(s + step, 0.0), top) + np.zeros_like(s)
 
     def lift(self, state, *, forward_speed: float, rho: float = 1025.0) -> np.ndarray:
         """Lift of each tab [N], upwards: 0.046 (c/B) σ δ_deg (ρ/2) U² B²."""

@@ -43,7 +43,9 @@ class BatchSimulator:
         self.z = np.zeros((self.n, self.disc.phi.shape[0]))
         self.act = np.zeros((self.n, sum(self._sizes)))
         self._f_now = np.zeros((self.n, nd))
+        self._acc = None
         self._phit, self._g0t, self._g1t = self.disc.phi.T, self.disc.gamma0.T, self.disc.gamma1.T
+        self._gain = self._linear_actuators()
 
     # -- waves and forces ------------------------------------------------------------------
     def set_waves(self, i: int, realization) -> None:
@@ -58,7 +60,22 @@ class BatchSimulator:
     def _wave(self, t, idx=slice(None)) -> np.ndarray:
         return np.einsum("nc,ncd->nd", np.exp(1j * t[:, None] * self._we[idx]), self._fx[idx]).real
 
+    def _linear_actuators(self):
+        """(m, n) with F = δ @ G when every actuator's force is linear in its inputs (checked on
+        unit and random deflections), else None (then each actuator's ``force`` is called)."""
+        m = sum(self._sizes)
+        if m == 0:
+            return None
+        g = self._act_force_each(np.eye(m))
+        probe = np.random.default_rng(0).uniform(0.0, 0.1, size=(3, m))
+        return g if np.allclose(self._act_force_each(probe), probe @ g, rtol=1e-12, atol=0.0) else None
+
     def _act_force(self, act) -> np.ndarray:
+        if self._gain is not None:
+            return act @ self._gain
+        return self._act_force_each(act)
+
+    def _act_force_each(self, act) -> np.ndarray:
         f = np.zeros((act.shape[0], len(self.vessel.dofs)))
         for a, s in zip(self.vessel.actuators, np.split(act, self._split, axis=1)):
             f = f + a.force(s, forward_speed=self.vessel.forward_speed, dofs=self.vessel.dofs, rho=self._rho)
@@ -72,13 +89,20 @@ class BatchSimulator:
         self.z[idx] = 0.0
         self.act[idx] = 0.0
         self._f_now[idx] = self._wave(self.time[idx], idx) + self._act_force(self.act[idx])
+        self._acc = None
 
     def step(self, commands) -> None:
         """Advance every copy one step with ``commands`` (N, m) [rad] (the actuators' inputs)."""
         cmd = np.asarray(commands, float).reshape(self.n, -1)
-        new = np.concatenate([a.advance(s, c, self._dt) for a, s, c in
-                              zip(self.vessel.actuators, np.split(self.act, self._split, axis=1),
-                                  np.split(cmd, self._split, axis=1))], axis=1) if self._sizes else self.act
+        acts = self.vessel.actuators
+        if len(acts) == 1:
+            new = acts[0].advance(self.act, cmd, self._dt)
+        elif acts:
+            new = np.concatenate([a.advance(s, c, self._dt) for a, s, c in
+                                  zip(acts, np.split(self.act, self._split, axis=1), np.split(cmd, self._split, axis=1))],
+                                 axis=1)
+        else:
+            new = self.act
         f_act0 = self._act_force(self.act)  # held over the step (zero-order hold), as Simulator does
         fw0 = self._f_now - f_act0
         t1 = self.time + self._dt
@@ -89,6 +113,7 @@ class BatchSimulator:
             raise ComputationError(f"copy {bad} of the batch diverged at t = {t1[bad]:.4g} s (non-finite state).")
         self.z, self.time, self.act = z, t1, new
         self._f_now = fw1 + self._act_force(self.act)
+        self._acc = None
 
     # -- state --------------------------------------------------------------------------------
     @property
@@ -101,8 +126,10 @@ class BatchSimulator:
 
     @property
     def acceleration(self):
-        d = self.disc
-        return self.z @ d.a[d.n:2 * d.n].T + self._f_now @ d.b[d.n:2 * d.n].T
+        if self._acc is None:  # once a step
+            d = self.disc
+            self._acc = self.z @ d.a[d.n:2 * d.n].T + self._f_now @ d.b[d.n:2 * d.n].T
+        return self._acc
 
     @property
     def force(self):

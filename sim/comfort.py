@@ -87,7 +87,8 @@ def _wf_sections():
 class WfFilter:
     """The ISO 2631-1 Wf weighting as a causal digital filter, sample by sample, for a batch of
     signals: the analogue biquads of :func:`wf_response` by the bilinear transform at 1/dt
-    (their corners, ≤ 0.63 Hz, are far below the Nyquist frequency of a control step).
+    (their corners, ≤ 0.63 Hz, are far below the Nyquist frequency of a control step), cascaded
+    into one 8-state realization (a step is one small matrix product for the whole batch).
 
     ``WfFilter(dt, n)``; ``step(a)`` with a (n,) [m/s²] returns a_w (n,); ``reset(mask)``.
     """
@@ -96,12 +97,28 @@ class WfFilter:
         from scipy.signal import bilinear
 
         fs = 1.0 / float(dt)
-        sos = []
+        a_big, b_big, c_big, d_big = np.zeros((0, 0)), np.zeros((0, 1)), np.zeros((1, 0)), np.ones((1, 1))
         for b, a in _wf_sections():
             bz, az = bilinear(b, a, fs=fs)
-            sos.append(np.concatenate([bz / az[0], az / az[0]]))
-        self.sos = np.array(sos)  # (4, 6): b0 b1 b2 1 a1 a2
-        self.state = np.zeros((int(n), len(sos), 2))
+            b0, b1, b2 = bz / az[0]
+            a1, a2 = az[1] / az[0], az[2] / az[0]
+            # direct form II transposed of one biquad: states (z0, z1)
+            ak = np.array([[-a1, 1.0], [-a2, 0.0]])
+            bk = np.array([[b1 - a1 * b0], [b2 - a2 * b0]])
+            ck = np.array([[1.0, 0.0]])
+            dk = np.array([[b0]])
+            # in series after what is built: u_k = C x + D u
+            m = a_big.shape[0]
+            a_new = np.zeros((m + 2, m + 2))
+            a_new[:m, :m] = a_big
+            a_new[m:, :m] = bk @ c_big
+            a_new[m:, m:] = ak
+            b_big = np.vstack([b_big, bk @ d_big])
+            c_big = np.hstack([dk @ c_big, ck])
+            d_big = dk @ d_big
+            a_big = a_new
+        self._at, self._b, self._c, self._d = a_big.T, b_big[:, 0], c_big[0], float(d_big[0, 0])
+        self.state = np.zeros((int(n), a_big.shape[0]))
 
     def reset(self, mask=None) -> None:
         if mask is None:
@@ -110,15 +127,10 @@ class WfFilter:
             self.state[np.asarray(mask)] = 0.0
 
     def step(self, a) -> np.ndarray:
-        x = np.asarray(a, float).reshape(self.state.shape[0])
-        for k, (b0, b1, b2, _, a1, a2) in enumerate(self.sos):  # direct form II transposed
-            z = self.state[:, k]
-            y = b0 * x + z[:, 0]
-            z0 = b1 * x - a1 * y + z[:, 1]
-            z[:, 1] = b2 * x - a2 * y
-            z[:, 0] = z0
-            x = y
-        return x
+        u = np.asarray(a, float).reshape(self.state.shape[0])
+        y = self.state @ self._c + self._d * u
+        self.state = self.state @ self._at + u[:, None] * self._b
+        return y
 
 
 class RunningMSI:
@@ -153,13 +165,29 @@ class RunningMSI:
 
     def value(self) -> np.ndarray:
         """MSI [%] of each record so far (0 for fewer than 8 samples)."""
+        if self._s.shape[0] == 1:  # one record: plain floats are ~10x faster than 1-element arrays
+            return np.array([self._scalar(*self._s[0])])
         n, sa, sa2, sabs, sd2 = self._s.T
-        with np.errstate(divide="ignore", invalid="ignore"):
-            mean = sa / n
-            var = sa2 / n - mean**2
-            mean_abs = sabs / n - np.abs(mean)
-            we = np.sqrt((sd2 / np.maximum(n - 1, 1)) / self.dt**2 / var)
-            mu = -0.819 + 2.32 * np.log10(we) ** 2
-            z = (np.log10(mean_abs / self.g) - mu) / 0.4
-            out = 100.0 * ndtr(z)
-        return np.where((n >= 8) & (var > 0) & (mean_abs > 0), out, 0.0)
+        nn = np.maximum(n, 1.0)
+        mean = sa / nn
+        var = sa2 / nn - mean**2
+        mean_abs = sabs / nn - np.abs(mean)
+        ok = (n >= 8) & (var > 0) & (mean_abs > 0)
+        var_s, abs_s = np.where(ok, var, 1.0), np.where(ok, mean_abs, 1.0)
+        we = np.sqrt((sd2 / np.maximum(n - 1, 1)) / self.dt**2 / var_s)
+        mu = -0.819 + 2.32 * np.log10(np.maximum(we, 1e-12)) ** 2
+        z = (np.log10(abs_s / self.g) - mu) / 0.4
+        return np.where(ok, 100.0 * ndtr(z), 0.0)
+
+    def _scalar(self, n, sa, sa2, sabs, sd2) -> float:
+        if n < 8:
+            return 0.0
+        mean = sa / n
+        var = sa2 / n - mean * mean
+        mean_abs = sabs / n - abs(mean)
+        if var <= 0 or mean_abs <= 0:
+            return 0.0
+        we = math.sqrt(sd2 / (n - 1) / self.dt**2 / var)
+        mu = -0.819 + 2.32 * math.log10(max(we, 1e-12)) ** 2
+        z = (math.log10(mean_abs / self.g) - mu) / 0.4
+        return 50.0 * math.erfc(-z / math.sqrt(2.0))

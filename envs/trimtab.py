@@ -1,0 +1,234 @@
+"""``seakeep/TrimTab-v0``: trim-tab ride control of the built-in fast vessel in head seas.
+
+The env is a thin adapter over the simulator's batched step API
+(:class:`seakeep.sim.batch.BatchSimulator`); the single env and the vector env
+(:mod:`seakeep.envs.vector`) share one core (:class:`RideCore`), so that copy i of a vector
+env is the single env with the same seed, step for step.
+"""
+
+from __future__ import annotations
+
+import math
+
+import gymnasium as gym
+import numpy as np
+from gymnasium import spaces
+
+from seakeep.errors import ComputationError, InputError
+
+__all__ = ["TrimTabEnv", "RideCore", "default_env_vessel", "HEADINGS_DEG"]
+
+#: the headings the env's vessel carries excitation for [deg] (β = 180° head seas)
+HEADINGS_DEG = (150.0, 165.0, 180.0, 195.0, 210.0)
+G = 9.81
+
+
+def default_env_vessel(*, fn: float = 0.57, theory: str = "2.5d-linear"):
+    """The built-in 40 m vessel for the env: heave and pitch, trim tabs, excitation at
+    :data:`HEADINGS_DEG` (cached on disk after the first build)."""
+    from seakeep.sim import default_vessel
+
+    return default_vessel(forward_speed=fn * math.sqrt(G * 40.0), theory=theory,
+                          headings=tuple(math.radians(h) for h in HEADINGS_DEG))
+
+
+class RideCore:
+    """N vessels in N seas with the env's observation, reward and termination (batched).
+
+    Parameters are those of :class:`TrimTabEnv`; ``n`` the number of copies.
+    """
+
+    def __init__(self, n, *, vessel=None, fn=0.57, theory="2.5d-linear", dt=0.05, hs_range=(1.5, 3.0),
+                 tp_range=(10.0, 12.0), heading_range_deg=(165.0, 195.0), n_components=100, preview=(),
+                 passenger=(10.0, 0.0), bow=(16.0, 0.0), rate_penalty=0.01, max_pitch_deg=20.0):
+        from seakeep.sim.batch import BatchSimulator
+        from seakeep.sim.comfort import RunningMSI, WfFilter
+
+        self.vessel = default_env_vessel(fn=fn, theory=theory) if vessel is None else vessel
+        v = self.vessel
+        if tuple(v.dofs) != ("Heave", "Pitch") or len(v.actuators) != 1 or v.actuators[0].n_inputs != 2:
+            raise InputError(f"TrimTab-v0 needs a heave-pitch vessel with one pair of trim tabs; got dofs {v.dofs} "
+                             f"and {len(v.actuators)} actuator(s).")
+        for name, (lo, hi) in (("hs_range", hs_range), ("tp_range", tp_range),
+                               ("heading_range_deg", heading_range_deg)):
+            if not (math.isfinite(lo) and math.isfinite(hi) and lo <= hi):
+                raise InputError(f"{name} must be (low, high) with low <= high; got {(lo, hi)!r}.")
+        grid = np.degrees(v.hydro["wave_direction"].values)
+        if heading_range_deg[0] < grid.min() - 1e-9 or heading_range_deg[1] > grid.max() + 1e-9:
+            raise InputError(f"heading_range_deg {heading_range_deg} lies outside the vessel's excitation headings "
+                             f"{grid.min():.0f}-{grid.max():.0f} deg.")
+        self.n, self.dt = int(n), float(dt)
+        self.tabs = v.actuators[0]
+        self.hs_range, self.tp_range = tuple(map(float, hs_range)), tuple(map(float, tp_range))
+        self.heading_range = tuple(math.radians(h) for h in heading_range_deg)
+        self.n_components = int(n_components)
+        self.preview = tuple(float(p) for p in preview)
+        self.passenger, self.bow = tuple(map(float, passenger)), tuple(map(float, bow))
+        self.rate_penalty, self.max_pitch = float(rate_penalty), math.radians(max_pitch_deg)
+        self.sim = BatchSimulator(v, self.dt, self.n, n_components=self.n_components)
+        self.wf = WfFilter(self.dt, self.n)
+        self.msi = RunningMSI(self.dt, self.n)
+        self.bias = 0.5 * self.tabs.max_deflection
+        self.realizations = [None] * self.n
+        self.seas = [None] * self.n
+        hi = np.array([20.0, math.pi / 2, 50.0, 10.0, 200.0, 200.0] + [self.tabs.max_deflection] * 2
+                      + [50.0] * len(self.preview), np.float32)
+        lo = -hi.copy()
+        lo[6:8] = 0.0
+        self.observation_space = spaces.Box(lo, hi, dtype=np.float32)
+        self.action_space = spaces.Box(-1.0, 1.0, (2,), dtype=np.float32)
+
+    # -- seas ----------------------------------------------------------------------------------
+    def draw(self, i, rng, options=None):
+        """A sea state and a realization for copy i from ``rng``; ``options`` may fix hs, tp,
+        heading (deg)."""
+        from seakeep.sim import Sea
+        from seakeep.sim.simulate import _realize
+
+        o = options or {}
+        hs = float(o["hs"]) if "hs" in o else float(rng.uniform(*self.hs_range))
+        tp = float(o["tp"]) if "tp" in o else float(rng.uniform(*self.tp_range))
+        beta = math.radians(float(o["heading"])) if "heading" in o else float(rng.uniform(*self.heading_range))
+        sea = Sea.jonswap(hs=hs, tp=tp, direction=beta)
+        rz = _realize(self.vessel, sea, rng=rng, n_components=self.n_components)
+        self.sim.set_waves(i, rz)
+        self.realizations[i], self.seas[i] = rz, {"hs": hs, "tp": tp, "heading": math.degrees(beta)}
+
+    def reset(self, idx):
+        self.sim.reset(idx)
+        self.wf.reset(idx)
+        self.msi.reset(idx)
+
+    # -- step ----------------------------------------------------------------------------------
+    def command(self, action) -> np.ndarray:
+        """Tab commands [rad] (N, 2) of actions in [−1, 1]: bias ± half the range."""
+        a = np.clip(np.asarray(action, float).reshape(self.n, 2), -1.0, 1.0)
+        return self.bias + a * self.bias
+
+    def step(self, action):
+        """Advance all copies; returns reward (N,), terminated (N,), terms dict of (N,)."""
+        before = self.sim.act.copy()
+        diverged = np.zeros(self.n, bool)
+        try:
+            self.sim.step(self.command(action))
+        except ComputationError:
+            diverged[:] = True
+        rate = (self.sim.act - before) / self.dt
+        a_p = self._vertical(self.passenger)
+        a_w = self.wf.step(a_p)
+        self.msi.update(a_p)
+        accel = -(a_w**2)
+        rate_term = -self.rate_penalty * np.sum((rate / self.tabs.rate_limit) ** 2, axis=1)
+        pitch = self.sim.position[:, 1]
+        terminated = diverged | ~np.isfinite(pitch) | (np.abs(pitch) > self.max_pitch)
+        return accel + rate_term, terminated, {"accel_term": accel, "rate_term": rate_term, "a_w": a_w,
+                                               "msi": self.msi.value()}
+
+    def _vertical(self, point) -> np.ndarray:
+        acc = self.sim.acceleration
+        return acc[:, 0] - point[0] * acc[:, 1]
+
+    def observe(self) -> np.ndarray:
+        s = self.sim
+        cols = [s.position[:, 0], s.position[:, 1], s.velocity[:, 0], s.velocity[:, 1],
+                self._vertical(self.bow), self._vertical(self.passenger), s.act[:, 0], s.act[:, 1]]
+        if self.preview:
+            x = np.array(self.preview)
+            eta = np.zeros((self.n, x.size))
+            for i, rz in enumerate(self.realizations):
+                if rz is not None:
+                    eta[i] = rz.elevation(s.time[i], x, 0.0)
+            cols += list(eta.T)
+        obs = np.stack(cols, axis=1).astype(np.float32)
+        return np.clip(obs, self.observation_space.low, self.observation_space.high)
+
+
+class TrimTabEnv(gym.Env):
+    """Trim-tab ride control of a 40 m fast craft in head seas (``seakeep/TrimTab-v0``).
+
+    The vessel is seakeep's built-in craft (the seed paper's model × 20) at Fn 0.57 (11.3 m/s),
+    heave and pitch with linear 2.5D radiation and STF excitation, Cummins equation with the
+    radiation memory, a pair of Savitsky–Brown trim tabs (0 … 15°, 20°/s, 0.1 s servo lag).
+    Each step is ``dt`` = 0.05 s of simulated time (20 Hz control).
+
+    Action space
+    ------------
+    ``Box(-1, 1, (2,), float32)``: port and starboard tab commands. a ↦ δ_cmd = 7.5° + a·7.5°
+    (0 … 15°, the bias half the range); the servo's lag and rate limit act on the command.
+
+    Observation space
+    -----------------
+    ``Box(float32)``, 8 (+ len(preview)) values:
+
+    =====  ========================================  ==========  ==================
+    index  observation                               unit        bound
+    =====  ========================================  ==========  ==================
+    0      heave (up positive)                       m           ±20
+    1      pitch (bow down positive)                 rad         ±π/2
+    2      heave rate                                m/s         ±50
+    3      pitch rate                                rad/s       ±10
+    4      vertical acceleration at the bow (16 m)   m/s²        ±200
+    5      vertical acceleration at the passenger    m/s²        ±200
+    6, 7   port, starboard tab deflection            rad         0 … 0.262
+    8…     wave elevation at ``preview`` x [m]       m           ±50
+    =====  ========================================  ==========  ==================
+
+    Reward
+    ------
+    r = −a_w² − ``rate_penalty`` Σ (δ̇ / δ̇_max)², with a_w the ISO 2631-1 Wf-weighted vertical
+    acceleration at the passenger point [m/s²] (an online filter) and δ̇ the tab rates. ``info``
+    holds ``accel_term``, ``rate_term``, ``a_w``, the running ``msi`` [%] at the passenger point
+    (O'Hanlon & McCauley, 2 h) and the episode's sea (``hs``, ``tp``, ``heading`` [deg]).
+
+    Starting state and episode
+    --------------------------
+    At rest in calm-water trim, tabs at 0. ``reset`` draws Hs ∈ ``hs_range`` [m] (1.5 … 3),
+    Tp ∈ ``tp_range`` [s] (10 … 12), heading ∈ ``heading_range_deg`` (165 … 195°) and a JONSWAP
+    realization (γ 3.3, ``n_components`` = 100) from ``self.np_random``; ``options={"hs": …,
+    "tp": …, "heading": …}`` fixes them. ``terminated`` on physical failure only (|pitch| >
+    ``max_pitch_deg`` = 20°, or a non-finite state); truncation at 2400 steps (120 s) by the
+    registration.
+
+    Arguments
+    ---------
+    ``fn`` (0.57), ``theory`` ("2.5d-linear" or "stf"), ``dt``, the ranges above, ``preview``
+    (x positions [m] of wave-elevation preview, e.g. ``(20.0, 30.0)`` ahead of the origin),
+    ``passenger`` ((10, 0) m: the forward cabin), ``rate_penalty`` (0.01), ``render_mode``
+    ("rgb_array": a side view of hull, waves and tabs, drawn without a GUI), ``vessel`` (a
+    ready :class:`~seakeep.sim.VesselModel`).
+
+    Version History
+    ---------------
+    * v0: initial version.
+    """
+
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 20}
+
+    def __init__(self, *, render_mode=None, **kwargs):
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+            raise InputError(f"render_mode must be one of {self.metadata['render_modes']} or None; got {render_mode!r}.")
+        self.core = RideCore(1, **kwargs)
+        self.observation_space = self.core.observation_space
+        self.action_space = self.core.action_space
+        self.render_mode = render_mode
+        self.metadata = dict(self.metadata, render_fps=int(round(1.0 / self.core.dt)))
+
+    def reset(self, *, seed=None, options=None):
+        super().reset(seed=seed)
+        self.core.draw(0, self.np_random, options)
+        self.core.reset([0])
+        return self.core.observe()[0], {**self.core.seas[0], "msi": 0.0}
+
+    def step(self, action):
+        reward, terminated, terms = self.core.step(np.asarray(action, float)[None])
+        obs = self.core.observe()[0]
+        info = {k: float(v[0]) for k, v in terms.items()}
+        info.update(self.core.seas[0])
+        return obs, float(reward[0]), bool(terminated[0]), False, info
+
+    def render(self):
+        if self.render_mode != "rgb_array":
+            return None
+        from seakeep.envs.render import side_view
+
+        return side_view(self.core, 0)

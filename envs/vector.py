@@ -1,0 +1,95 @@
+"""The native vector env of ``seakeep/TrimTab-v0``: N vessels stepped as one batched linear system.
+
+Gymnasium 1.x semantics: ``autoreset_mode`` NEXT_STEP — the step after a copy terminates or is
+truncated resets that copy (its action ignored; reward 0, terminated and truncated False) and
+returns its first observation. Copy i seeded with ``seed + i`` is the single env seeded so
+(:mod:`seakeep.envs.trimtab`: the same core), step for step.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from gymnasium.utils import seeding
+from gymnasium.vector import AutoresetMode, VectorEnv
+from gymnasium.vector.utils import batch_space
+
+from seakeep.envs.trimtab import RideCore, TrimTabEnv
+from seakeep.errors import InputError
+
+__all__ = ["TrimTabVectorEnv"]
+
+
+class TrimTabVectorEnv(VectorEnv):
+    """``num_envs`` copies of :class:`~seakeep.envs.TrimTabEnv` in one batched simulator.
+
+    Parameters: ``num_envs``, ``max_episode_steps`` (2400, as the registration's), and the
+    single env's keyword arguments. ``infos`` are dicts of arrays with Gymnasium's ``_key``
+    masks: ``accel_term``, ``rate_term``, ``a_w``, ``msi``, ``hs``, ``tp``, ``heading``.
+    """
+
+    metadata = {"render_modes": [], "autoreset_mode": AutoresetMode.NEXT_STEP}
+
+    def __init__(self, num_envs: int = 1, *, max_episode_steps: int = 2400, render_mode=None, **kwargs):
+        if int(num_envs) < 1:
+            raise InputError(f"num_envs must be >= 1; got {num_envs!r}.")
+        if render_mode is not None:
+            raise InputError("the vector env does not render; render a single TrimTabEnv instead.")
+        self.num_envs = int(num_envs)
+        self.core = RideCore(self.num_envs, **kwargs)
+        self.single_observation_space = self.core.observation_space
+        self.single_action_space = self.core.action_space
+        self.observation_space = batch_space(self.single_observation_space, self.num_envs)
+        self.action_space = batch_space(self.single_action_space, self.num_envs)
+        self.max_episode_steps = int(max_episode_steps)
+        self._steps = np.zeros(self.num_envs, int)
+        self._autoreset = np.zeros(self.num_envs, bool)
+        self._rngs = [seeding.np_random()[0] for _ in range(self.num_envs)]
+        self.render_mode = None
+
+    def _reset_copies(self, idx, options=None):
+        for i in idx:
+            self.core.draw(int(i), self._rngs[int(i)], options)
+        self.core.reset(idx)
+        self._steps[idx] = 0
+
+    def reset(self, *, seed=None, options=None):
+        if seed is not None:
+            seeds = [seed + i for i in range(self.num_envs)] if isinstance(seed, (int, np.integer)) else list(seed)
+            if len(seeds) != self.num_envs:
+                raise InputError(f"{len(seeds)} seeds for {self.num_envs} envs.")
+            self._rngs = [seeding.np_random(int(s))[0] for s in seeds]
+        self._reset_copies(np.arange(self.num_envs), options)
+        self._autoreset[:] = False
+        return self.core.observe(), self._infos(np.ones(self.num_envs, bool), first=True)
+
+    def step(self, actions):
+        actions = np.asarray(actions, float).reshape(self.num_envs, 2)
+        resetting = self._autoreset.copy()
+        reward, terminated, terms = self.core.step(actions)
+        self._steps += 1
+        if resetting.any():  # the copies that ended last step start again; their step above is discarded
+            self._reset_copies(np.flatnonzero(resetting))
+            reward[resetting] = 0.0
+            terminated[resetting] = False
+        truncated = (self._steps >= self.max_episode_steps) & ~terminated & ~resetting
+        self._autoreset = terminated | truncated
+        obs = self.core.observe()
+        infos = self._infos(~resetting, terms=terms)
+        return obs, reward, terminated, truncated, infos
+
+    def _infos(self, mask, *, terms=None, first=False):
+        out = {}
+        keys = ["hs", "tp", "heading", "msi"] + ([] if terms is None else ["accel_term", "rate_term", "a_w"])
+        for k in keys:
+            if k in ("hs", "tp", "heading"):
+                vals = np.array([self.core.seas[i][k] for i in range(self.num_envs)])
+            elif k == "msi" and (first or terms is None):
+                vals = np.zeros(self.num_envs)
+            else:
+                vals = np.asarray(terms[k], float)
+            out[k] = np.where(mask, vals, 0.0)
+            out[f"_{k}"] = mask.copy()
+        return out
+
+
+TrimTabVectorEnv.__doc__ += "\n\n" + (TrimTabEnv.__doc__ or "").split("Version History")[0]

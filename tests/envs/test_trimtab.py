@@ -1,0 +1,103 @@
+"""seakeep/TrimTab-v0: Gymnasium's checker, determinism, spaces, and the vector env against
+single envs step for step (autoreset included)."""
+
+import math
+import warnings
+
+import gymnasium as gym
+import numpy as np
+import pytest
+
+import seakeep.envs  # noqa: F401  (registers the env)
+from seakeep.envs import TrimTabEnv, TrimTabVectorEnv
+
+
+@pytest.fixture(scope="module", autouse=True)
+def _cache(tmp_path_factory):
+    mp = pytest.MonkeyPatch()
+    mp.setenv("SEAKEEP_CACHE", str(tmp_path_factory.mktemp("seakeep-cache")))
+    yield
+    mp.undo()
+
+
+def test_gymnasium_env_checker_passes_without_warnings():
+    from gymnasium.utils.env_checker import check_env
+
+    env = gym.make("seakeep/TrimTab-v0")
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        check_env(env.unwrapped)
+    assert gym.make("seakeep.envs:seakeep/TrimTab-v0").spec.max_episode_steps == 2400
+
+
+def _rollout(env, seed, n=300):
+    obs, info = env.reset(seed=seed)
+    rng = np.random.default_rng(seed)
+    out = [obs]
+    rewards = []
+    for _ in range(n):
+        obs, r, term, trunc, info = env.step(rng.uniform(-1, 1, 2).astype(np.float32))
+        assert obs in env.observation_space and obs.dtype == np.float32
+        out.append(obs)
+        rewards.append(r)
+        assert not term
+    return np.array(out), np.array(rewards), info
+
+
+def test_same_seed_same_rollout_and_observations_in_the_space():
+    env = TrimTabEnv()
+    a, ra, info_a = _rollout(env, 11)
+    b, rb, info_b = _rollout(env, 11)
+    c, rc, _ = _rollout(env, 12)
+    np.testing.assert_array_equal(a, b)
+    np.testing.assert_array_equal(ra, rb)
+    assert np.abs(a - c).max() > 1e-3
+    assert info_a["hs"] == info_b["hs"] and 1.5 <= info_a["hs"] <= 3.0 and 165 <= info_a["heading"] <= 195
+    for k in ("accel_term", "rate_term", "a_w", "msi"):
+        assert k in info_a
+    assert ra[-1] == pytest.approx(info_a["accel_term"] + info_a["rate_term"])
+
+
+def test_options_fix_the_sea_and_render_draws_the_side_view():
+    env = TrimTabEnv(render_mode="rgb_array")
+    _, info = env.reset(seed=1, options={"hs": 2.0, "tp": 11.0, "heading": 180.0})
+    assert (info["hs"], info["tp"], info["heading"]) == (2.0, 11.0, 180.0)
+    first = env.render()
+    for _ in range(40):
+        env.step(np.zeros(2, np.float32))
+    frame = env.render()
+    assert frame.dtype == np.uint8 and frame.ndim == 3 and frame.shape[2] == 3
+    assert np.abs(frame.astype(int) - first.astype(int)).max() > 0  # the scene moved
+
+
+def test_vector_env_is_the_single_envs_step_for_step_with_autoreset():
+    """make_vec(vector_entry_point) with 3 copies and 60-step episodes against three single envs
+    seeded seed + i under a 60-step TimeLimit: observations, rewards, flags equal (1e-12) over
+    150 steps — two truncations and the NEXT_STEP autoresets after them."""
+    n, seed, horizon = 3, 40, 60
+    venv = gym.make_vec("seakeep/TrimTab-v0", num_envs=n, vectorization_mode="vector_entry_point",
+                        max_episode_steps=horizon)
+    assert isinstance(venv.unwrapped if hasattr(venv, "unwrapped") else venv, TrimTabVectorEnv)
+    singles = [gym.wrappers.TimeLimit(TrimTabEnv(), max_episode_steps=horizon) for _ in range(n)]
+    vobs, _ = venv.reset(seed=seed)
+    sobs = [s.reset(seed=seed + i)[0] for i, s in enumerate(singles)]
+    np.testing.assert_allclose(vobs, np.array(sobs), rtol=0, atol=1e-6)
+    rng = np.random.default_rng(0)
+    pending = [False] * n
+    resets = 0
+    for k in range(150):
+        act = rng.uniform(-1, 1, (n, 2)).astype(np.float32)
+        vobs, vrew, vterm, vtrunc, _ = venv.step(act)
+        for i, s in enumerate(singles):
+            if pending[i]:  # NEXT_STEP: this step resets the copy
+                o, _ = s.reset()
+                r, term, trunc = 0.0, False, False
+                pending[i] = False
+                resets += 1
+            else:
+                o, r, term, trunc, _ = s.step(act[i])
+                pending[i] = term or trunc
+            np.testing.assert_allclose(vobs[i], o, rtol=0, atol=1e-5, err_msg=f"obs {i} step {k}")
+            assert vrew[i] == pytest.approx(r, rel=1e-9, abs=1e-12)
+            assert (bool(vterm[i]), bool(vtrunc[i])) == (term, trunc)
+    assert resets == 2 * n
