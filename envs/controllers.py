@@ -1,0 +1,313 @@
+"""Reference ride controllers for ``seakeep/TrimTab-v0`` — and for :func:`seakeep.sim.simulate`.
+
+Each controller maps the env's observation to its action (``controller(obs) -> action`` in
+[−1, 1]², ``reset()`` between episodes) and, through :meth:`Controller.for_simulate`, a
+:attr:`Simulator.state` to tab commands [rad].
+
+- :class:`Passive` — tabs held at the bias (the action 0): the baseline.
+- :class:`PitchRatePID` — both tabs on the pitch rate (tabs up when the bow goes down).
+- :class:`LQR` — state feedback designed on the vessel's linear model (:func:`linear_model`:
+  the Cummins system with its radiation memory and the tabs' servo lag, exact zero-order-hold
+  discretisation at the control step), minimising the passenger's vertical acceleration² plus
+  ρ × the commands'; the memory states, not measured, are rebuilt from the measured motions by
+  the memory's own filter.
+- :class:`MPC` — the same model and cost over a horizon as a condensed QP (casadi, qpOASES),
+  with the tab deflection and rate limits as constraints; the solve time is kept (``solve_times``).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+
+import numpy as np
+from scipy.linalg import expm, solve_discrete_are
+
+from seakeep.errors import InputError
+
+__all__ = ["linear_model", "Controller", "Passive", "PitchRatePID", "LQR", "MPC", "CONTROLLERS"]
+
+
+def linear_model(vessel, dt: float, *, passenger=(10.0, 0.0), tab_input: str = "command") -> dict:
+    """The simulator's own step, with its tabs, as a discrete linear system at ``dt`` [s].
+
+    State s = (x, ẋ, ξ, δ): motions, velocities, radiation-memory states and tab deflections;
+    input u = tab commands [rad]. Exactly the simulator's step (:class:`~seakeep.sim.Simulator`)
+    without the limits: the tab force held over the step at δ_k, z_{k+1} = Φ z_k + (Γ₀ + Γ₁) G δ_k
+    (+ the waves' share, unknown to the controller), and the servo lag
+    δ_{k+1} = δ_k + (u_k − δ_k)(1 − e^{−dt/τ}). ``c_acc`` (ns,) gives the passenger's vertical
+    acceleration a_k = c_acc·s_k (waves aside); ``memory`` the discrete memory filter
+    ξ_{k+1} = Am ξ + Bm (x, ẋ) (ZOH), which rebuilds the unmeasured memory states.
+
+    ``tab_input="increment"``: the input is the deflection's change over the step instead,
+    δ_{k+1} = δ_k + v_k — what a controller that plans deflections within the rate limit
+    (|v| ≤ δ̇_max dt) uses; the servo gets the command u_k = δ_k + v_k/(1 − e^{−dt/τ}), which its
+    lag turns into exactly v_k.
+    """
+    from seakeep.sim.batch import BatchSimulator
+    from seakeep.sim.integrate import discretise
+
+    d = discretise(vessel, dt)
+    n = len(vessel.dofs)
+    tabs = vessel.actuators[0]
+    gain = BatchSimulator(vessel, dt, 1, n_components=0)._gain  # (m, n): F = δ @ gain
+    if gain is None:
+        raise InputError("linear_model needs actuators whose force is linear in their deflection.")
+    nz, m = d.phi.shape[0], gain.shape[0]
+    lag = 1.0 - math.exp(-dt / tabs.time_constant)
+    a = np.zeros((nz + m, nz + m))
+    a[:nz, :nz] = d.phi
+    a[:nz, nz:] = (d.gamma0 + d.gamma1) @ gain.T
+    b = np.zeros((nz + m, m))
+    if tab_input == "increment":
+        a[nz:, nz:] = np.eye(m)
+        b[nz:] = np.eye(m)
+    elif tab_input == "command":
+        a[nz:, nz:] = (1.0 - lag) * np.eye(m)
+        b[nz:] = lag * np.eye(m)
+    else:
+        raise InputError(f"tab_input must be 'command' or 'increment'; got {tab_input!r}.")
+    rows = np.zeros(n)
+    for name, arm in (("Heave", 1.0), ("Pitch", -float(passenger[0]))):
+        if name in vessel.dofs:
+            rows[vessel.dofs.index(name)] = arm
+    c_acc = np.concatenate([rows @ d.a[n:2 * n], rows @ d.b[n:2 * n] @ gain.T])
+    mem_a, mem_b = d.a[2 * n:, 2 * n:], d.a[2 * n:, :2 * n]
+    k = mem_a.shape[0]
+    blk = np.zeros((k + 2 * n, k + 2 * n))
+    blk[:k, :k], blk[:k, k:] = mem_a * dt, mem_b * dt
+    em = expm(blk)
+    return {"A": a, "B": b, "c_acc": c_acc, "n": n, "n_memory": k, "m": m, "dt": float(dt),
+            "memory": (em[:k, :k], em[:k, k:]), "tabs": tabs, "lag": lag}
+
+
+class Controller:
+    """Base: ``__call__(obs) -> action`` (2,) in [−1, 1]; ``reset()``. The action maps to tab
+    commands bias + a·bias with the bias half the deflection range (the env's convention)."""
+
+    name = "controller"
+
+    def __init__(self, vessel=None, *, dt: float = 0.05, passenger=(10.0, 0.0)):
+        self.vessel, self.dt, self.passenger = vessel, float(dt), tuple(map(float, passenger))
+        self.bias = 0.5 * vessel.actuators[0].max_deflection if vessel is not None else math.radians(7.5)
+
+    def reset(self) -> None:
+        pass
+
+    def __call__(self, obs) -> np.ndarray:
+        raise NotImplementedError
+
+    def for_simulate(self):
+        """``state -> commands`` for :func:`seakeep.sim.simulate` (called every simulator step;
+        use the simulator's step equal to the controller's ``dt``)."""
+        self.reset()
+
+        def control(state):
+            x, v = state["position"], state["velocity"]
+            obs = np.array([x[0], x[1], v[0], v[1], 0.0, 0.0, *np.concatenate(state["actuators"])], np.float32)
+            a = np.clip(np.asarray(self(obs), float), -1.0, 1.0)
+            return [self.bias + a * self.bias]
+
+        return control
+
+
+class Passive(Controller):
+    """Tabs held at the bias (7.5° on the built-in vessel)."""
+
+    name = "passive"
+
+    def __call__(self, obs) -> np.ndarray:
+        return np.zeros(2, np.float32)
+
+
+class PitchRatePID(Controller):
+    """u = −(Kp q + Ki ∫q dt + Kd dq/dt) on the pitch rate q [rad/s], both tabs alike (in units
+    of the action: 1 = half the tab range); the integral is clipped against wind-up."""
+
+    name = "pid"
+
+    def __init__(self, vessel=None, *, kp: float = 8.0, ki: float = 0.5, kd: float = 0.3, **kw):
+        super().__init__(vessel, **kw)
+        self.kp, self.ki, self.kd = float(kp), float(ki), float(kd)
+        self.reset()
+
+    def reset(self) -> None:
+        self._int, self._last = 0.0, None
+
+    def __call__(self, obs) -> np.ndarray:
+        q = float(obs[3])
+        self._int = float(np.clip(self._int + q * self.dt, -1.0 / max(self.ki, 1e-9), 1.0 / max(self.ki, 1e-9)))
+        dq = 0.0 if self._last is None else (q - self._last) / self.dt
+        self._last = q
+        u = -(self.kp * q + self.ki * self._int + self.kd * dq)
+        return np.full(2, np.clip(u, -1.0, 1.0), np.float32)
+
+
+class _ModelBased(Controller):
+    """Shared by LQR and MPC: the linear model, the equilibrium under the bias, the memory filter."""
+
+    def __init__(self, vessel, *, rho: float = 1e3, **kw):
+        super().__init__(vessel, **kw)
+        self.model = linear_model(vessel, self.dt, passenger=self.passenger)
+        md = self.model
+        self.rho = float(rho)
+        # equilibrium of the tabs at the bias in calm water: (I − A) s = B u_b
+        self.u_b = np.full(md["m"], self.bias)
+        self.s_b = np.linalg.solve(np.eye(md["A"].shape[0]) - md["A"], md["B"] @ self.u_b)
+        self.reset()
+
+    def reset(self) -> None:
+        self._xi = np.zeros(self.model["n_memory"])
+
+    def _state(self, obs) -> np.ndarray:
+        n = self.model["n"]
+        x, v = np.asarray(obs[0:2], float), np.asarray(obs[2:4], float)
+        s = np.concatenate([x, v, self._xi, np.asarray(obs[6:8], float)])
+        am, bm = self.model["memory"]
+        self._xi = am @ self._xi + bm @ np.concatenate([x, v])  # for the next step
+        assert n == 2
+        return s
+
+    def _action(self, u) -> np.ndarray:
+        return np.clip((np.asarray(u, float) - self.bias) / self.bias, -1.0, 1.0).astype(np.float32)
+
+
+def _weighted(md, dt):
+    """The model with the Wf filter on the passenger acceleration appended: (A, B, c_w) with
+    a_w = c_w·(s, w) — the env's reward term, so the LQR minimises what the env scores."""
+    from seakeep.sim.comfort import WfFilter
+
+    wf = WfFilter(dt, 1)
+    aw, bw, cw, dw = wf._at.T, wf._b, wf._c, wf._d
+    a, b, c = md["A"], md["B"], md["c_acc"]
+    ns, nw = a.shape[0], aw.shape[0]
+    a2 = np.zeros((ns + nw, ns + nw))
+    a2[:ns, :ns], a2[ns:, :ns], a2[ns:, ns:] = a, np.outer(bw, c), aw
+    b2 = np.vstack([b, np.zeros((nw, b.shape[1]))])
+    return a2, b2, np.concatenate([dw * c, cw]), wf
+
+
+class LQR(_ModelBased):
+    """Discrete LQR on :func:`linear_model` with the Wf filter appended: min Σ a_w² + ρ |u − u_b|²
+    (a_w the Wf-weighted passenger acceleration [m/s²], u the commands [rad]); the filter's
+    states run on the measured passenger acceleration."""
+
+    name = "lqr"
+
+    def __init__(self, vessel, *, rho: float = 1.0, rho_rate: float = 0.0, q_pitch_rate: float = 0.0, **kw):
+        super().__init__(vessel, rho=rho, **kw)
+        a2, b2, cw, self._wf = _weighted(self.model, self.dt)
+        m = self.model["m"]
+        self.rho_rate = float(rho_rate)
+        # with the last command as a state and its change as the input: ρ |u − u_b|² + ρ_rate |Δu|²
+        n2 = a2.shape[0]
+        a3 = np.block([[a2, b2], [np.zeros((m, n2)), np.eye(m)]])
+        b3 = np.vstack([b2, np.eye(m)])
+        q = np.zeros((n2 + m, n2 + m))
+        q[:n2, :n2] = np.outer(cw, cw)
+        q[n2:, n2:] = self.rho * np.eye(m)
+        i_q = self.model["n"] + 1  # the pitch rate in the state (x, ẋ, …): damping weighted directly
+        q[i_q, i_q] += float(q_pitch_rate)
+        q += 1e-12 * np.eye(n2 + m)
+        r = max(self.rho_rate, 1e-9) * np.eye(m)
+        p = solve_discrete_are(a3, b3, q, r)
+        self.K = np.linalg.solve(r + b3.T @ p @ b3, b3.T @ p @ a3)
+        self._ns = self.model["A"].shape[0]
+
+    def reset(self) -> None:
+        super().reset()
+        if hasattr(self, "_wf"):
+            self._wf.reset()
+        self._u = np.zeros(self.model["m"])  # the last command's deviation from the bias
+
+    def __call__(self, obs) -> np.ndarray:
+        s = self._state(obs)
+        w = self._wf.state[0].copy()
+        self._wf.step(np.array([float(obs[5])]))  # the filter state for the next step
+        ds = np.concatenate([s - self.s_b, w, self._u])
+        top = self.model["tabs"].max_deflection
+        self._u = np.clip(self._u - self.K @ ds, -self.u_b, top - self.u_b)  # what the tabs can be asked
+        return self._action(self.u_b + self._u)
+
+
+class MPC(_ModelBased):
+    """Model-predictive control over ``horizon`` steps: it plans the tab deflections' changes
+    v_k (the model with ``tab_input="increment"``) to minimise Σ a_w² + ρ |δ − δ_b|² + ρ_v |v|²
+    plus the infinite-horizon cost-to-go at the end (the DARE's),
+    with |v_k| ≤ δ̇_max dt and 0 ≤ δ_k ≤ δ_max as constraints — the servo's limits, so the plan is
+    what the tabs can do — condensed to a QP in v and solved each step by qpOASES through casadi
+    (warm-started); the command is then δ_0 + v_0/(1 − e^{−dt/τ}). ``solve_times`` [s] are kept."""
+
+    name = "mpc"
+
+    def __init__(self, vessel, *, horizon: int = 50, rho: float = 1.0, rho_rate: float = 1e-3,
+                 solver: str = "qpoases", **kw):
+        import casadi as ca
+
+        super().__init__(vessel, rho=rho, **kw)
+        inc = linear_model(vessel, self.dt, passenger=self.passenger, tab_input="increment")
+        a, b, c, self._wf = _weighted(inc, self.dt)
+        ns_model = inc["A"].shape[0]
+        ns, m, h = a.shape[0], inc["m"], int(horizon)
+        self.horizon, self._lag = h, inc["lag"]
+        powers = [np.eye(ns)]
+        for _ in range(h):
+            powers.append(a @ powers[-1])
+        phi = np.stack(powers[1:])  # (h, ns, ns): s_k = Φ_k s0 + Γ_k V, k = 1 … h
+        gam = np.zeros((h, ns, h * m))
+        for k in range(h):
+            for j in range(k + 1):
+                gam[k, :, j * m:(j + 1) * m] = powers[k - j] @ b
+        d_idx = slice(ns_model - m, ns_model)
+        c_rows = np.einsum("i,kij->kj", c, gam)
+        self._c_phi = np.einsum("i,kij->kj", c, phi)
+        self._c_rows = c_rows
+        delta = gam[:, d_idx, :].reshape(h * m, h * m)  # δ_k − δ_b rows (deviations)
+        self._delta_phi = phi[:, d_idx, :].reshape(h * m, ns)
+        hess = c_rows.T @ c_rows + self.rho * delta.T @ delta + float(rho_rate) * np.eye(h * m)
+        self._hd = 2.0 * self.rho * delta
+        # terminal cost: the infinite-horizon cost-to-go of the same problem (DARE), so the plan
+        # is not myopic about the slow memory and the tabs' drift
+        e_d = np.zeros((m, ns))
+        e_d[:, d_idx] = np.eye(m)
+        q = np.outer(c, c) + self.rho * e_d.T @ e_d + 1e-12 * np.eye(ns)
+        p_term = solve_discrete_are(a, b, q, max(float(rho_rate), 1e-9) * np.eye(m))
+        g_h, phi_h = gam[-1], phi[-1]
+        hess = hess + g_h.T @ p_term @ g_h
+        self._g_term = 2.0 * g_h.T @ p_term @ phi_h
+        self._h = 2.0 * hess
+        self._a_con = delta
+        tabs = inc["tabs"]
+        self._dmax, self._rate = tabs.max_deflection, tabs.rate_limit * self.dt
+        self._db = self.s_b[d_idx]
+        opts = {"printLevel": "none"} if solver == "qpoases" else {}
+        self._solver = ca.conic("mpc", solver, {"h": ca.DM(self._h).sparsity(), "a": ca.DM(self._a_con).sparsity()},
+                                opts)
+        self.solve_times = []
+        self._warm = np.zeros(h * m)
+
+    def reset(self) -> None:
+        super().reset()
+        if hasattr(self, "_wf"):
+            self._wf.reset()
+
+    def __call__(self, obs) -> np.ndarray:
+        m, h = self.model["m"], self.horizon
+        w = self._wf.state[0].copy()
+        self._wf.step(np.array([float(obs[5])]))
+        s0 = np.concatenate([self._state(obs) - self.s_b, w])  # deviations from the equilibrium at the bias
+        free_d = self._delta_phi @ s0  # δ_k − δ_b with no change planned
+        g = 2.0 * self._c_rows.T @ (self._c_phi @ s0) + self._hd.T @ free_d + self._g_term @ s0
+        db = np.tile(self._db, h)
+        lba, uba = -db - free_d, self._dmax - db - free_d
+        t0 = time.perf_counter()
+        sol = self._solver(h=self._h, g=g, a=self._a_con, lba=lba, uba=uba, lbx=-self._rate, ubx=self._rate,
+                           x0=self._warm)
+        self.solve_times.append(time.perf_counter() - t0)
+        v = np.asarray(sol["x"]).ravel()
+        self._warm = np.concatenate([v[m:], np.zeros(m)])
+        d0 = np.asarray(obs[6:8], float)
+        return self._action(d0 + v[:m] / self._lag)
+
+
+CONTROLLERS = {"passive": Passive, "pid": PitchRatePID, "lqr": LQR, "mpc": MPC}

@@ -1,0 +1,99 @@
+"""Reference controllers: the linear model is the simulator's step; the controllers run in the
+env and in simulate, keep to the tabs' limits, and do better than passive tabs."""
+
+import math
+
+import numpy as np
+import pytest
+
+from seakeep.envs import TrimTabEnv
+from seakeep.envs.controllers import LQR, MPC, Passive, PitchRatePID, linear_model
+from seakeep.sim.batch import BatchSimulator
+
+
+@pytest.fixture(scope="module", autouse=True)
+def _cache(tmp_path_factory):
+    mp = pytest.MonkeyPatch()
+    mp.setenv("SEAKEEP_CACHE", str(tmp_path_factory.mktemp("seakeep-cache")))
+    yield
+    mp.undo()
+
+
+@pytest.fixture(scope="module")
+def env():
+    return TrimTabEnv()
+
+
+def test_linear_model_is_the_simulators_step(env):
+    """In calm water with commands inside the rate limit, the model's state and passenger
+    acceleration equal the batched simulator's to round-off (the tab force held over the step,
+    the servo lag, the memory states)."""
+    v = env.core.vessel
+    md = linear_model(v, 0.05)
+    sim = BatchSimulator(v, 0.05, 1, n_components=0)
+    sim.reset([0])
+    s = np.zeros(md["A"].shape[0])
+    for k in range(400):
+        u = np.radians(np.full(2, 7.5 + 2 * math.sin(0.065 * k))) * min(1.0, k / 300)
+        a_sim = sim.acceleration[0, 0] - 10.0 * sim.acceleration[0, 1]
+        assert md["c_acc"] @ s == pytest.approx(a_sim, abs=1e-12)
+        s = md["A"] @ s + md["B"] @ u
+        sim.step(u[None])
+    np.testing.assert_allclose(s, np.concatenate([sim.z[0], sim.act[0]]), rtol=0, atol=1e-12)
+
+
+def _msi(env, ctl, seeds):
+    out = []
+    for seed in seeds:
+        obs, _ = env.reset(seed=seed, options={"hs": 2.5, "tp": 11.0, "heading": 180.0})
+        ctl.reset()
+        for _ in range(1600):
+            a = ctl(obs)
+            assert a in env.action_space
+            obs, _, term, _, info = env.step(a)
+            assert not term
+        out.append(info["msi"])
+    return np.array(out)
+
+
+def test_feedback_controllers_do_better_than_passive_tabs(env):
+    """Hs 2.5 m, Tp 11 s, head seas, 80 s, three seeds: the pitch-rate PID and the LQR lower the
+    passenger's MSI below the passive tabs' in every episode (by 5 % at least on the mean)."""
+    v = env.core.vessel
+    seeds = (1, 2, 3)
+    passive = _msi(env, Passive(v), seeds)
+    for ctl in (PitchRatePID(v, kp=40.0), LQR(v, rho=1.0)):
+        got = _msi(env, ctl, seeds)
+        assert np.all(got < passive), (ctl.name, got, passive)
+        assert got.mean() < 0.95 * passive.mean(), (ctl.name, got.mean(), passive.mean())
+
+
+def test_mpc_keeps_the_limits_and_solves_within_the_control_step(env):
+    """The MPC's plan respects 0 … 15° and 20°/s, so the tabs follow it; each QP (horizon 50,
+    qpOASES) solves well within the 0.05 s control step."""
+    v = env.core.vessel
+    ctl = MPC(v, horizon=50)
+    obs, _ = env.reset(seed=4)
+    tabs = v.actuators[0]
+    prev = obs[6:8].astype(float)
+    for _ in range(300):
+        obs, _, term, _, _ = env.step(ctl(obs))
+        d = obs[6:8].astype(float)
+        assert np.all(d >= -1e-7) and np.all(d <= tabs.max_deflection + 1e-6)
+        assert np.all(np.abs(d - prev) <= tabs.rate_limit * 0.05 + 1e-6)
+        prev = d
+    assert np.median(ctl.solve_times) < 0.05
+    assert len(ctl.solve_times) == 300
+
+
+def test_controllers_drive_simulate_too(env):
+    """for_simulate(): the LQR in seakeep.sim.simulate at the control step holds the tabs within
+    their range and moves them (not passive)."""
+    from seakeep.sim import Sea, simulate
+
+    v = env.core.vessel
+    run = simulate(v, Sea.jonswap(hs=2.0, tp=11.0), duration=30.0, dt=0.05, seed=2,
+                   controller=LQR(v, rho=1.0).for_simulate())
+    act = run["actuator"].values
+    assert act.min() >= 0.0 and act.max() <= v.actuators[0].max_deflection + 1e-9
+    assert act[200:].std() > math.radians(0.5)
