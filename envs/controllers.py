@@ -7,12 +7,12 @@ Each controller maps the env's observation to its action (``controller(obs) -> a
 - :class:`Passive` — tabs held at the bias (the action 0): the baseline.
 - :class:`PitchRatePID` — both tabs on the pitch rate (tabs up when the bow goes down).
 - :class:`LQR` — state feedback designed on the vessel's linear model (:func:`linear_model`:
-  the Cummins system with its radiation memory and the tabs' servo lag, exact zero-order-hold
-  discretisation at the control step), minimising the passenger's vertical acceleration² plus
-  ρ × the commands'; the memory states, not measured, are rebuilt from the measured motions by
-  the memory's own filter.
-- :class:`MPC` — the same model and cost over a horizon as a condensed QP (casadi, qpOASES),
-  with the tab deflection and rate limits as constraints; the solve time is kept (``solve_times``).
+  the simulator's own step with the radiation memory and the tabs' servo lag), minimising the
+  Wf-weighted passenger acceleration² plus ρ × the commands', on a steady-state Kalman estimate
+  of the state with the waves' force as a resonator disturbance (LQG).
+- :class:`MPC` — the same plant, estimator and cost over a horizon as a condensed QP (casadi,
+  qpOASES), planning the deflections within their range and rate limits; the solve time is kept
+  (``solve_times``).
 """
 
 from __future__ import annotations
@@ -143,43 +143,49 @@ class PitchRatePID(Controller):
         return np.full(2, np.clip(u, -1.0, 1.0), np.float32)
 
 
-class _ModelBased(Controller):
-    """Shared by LQR and MPC: the linear model, the equilibrium under the bias, the memory filter."""
+def _plant(vessel, dt, passenger, *, tab_input, tp, zeta):
+    """:func:`linear_model` with the waves' force as a disturbance: per DOF a resonator
+    d'' + 2ζω₀ d' + ω₀² d = white noise at the design sea's peak encounter frequency ω₀ (head
+    seas, peak period ``tp``), its force held over the step as the tabs' is. Returns (A, B,
+    c_acc, C_meas, model): state (x, ẋ, ξ, δ, d₁, d₁', d₂, d₂'); the measurements are the
+    observation's x, ẋ, passenger acceleration and δ."""
+    from seakeep.sim.integrate import discretise
 
-    def __init__(self, vessel, *, rho: float = 1e3, **kw):
-        super().__init__(vessel, **kw)
-        self.model = linear_model(vessel, self.dt, passenger=self.passenger)
-        md = self.model
-        self.rho = float(rho)
-        # equilibrium of the tabs at the bias in calm water: (I − A) s = B u_b
-        self.u_b = np.full(md["m"], self.bias)
-        self.s_b = np.linalg.solve(np.eye(md["A"].shape[0]) - md["A"], md["B"] @ self.u_b)
-        self.reset()
+    md = linear_model(vessel, dt, passenger=passenger, tab_input=tab_input)
+    d = discretise(vessel, dt)
+    n = md["n"]
+    a, b = md["A"], md["B"]
+    ns, nz = a.shape[0], d.phi.shape[0]
+    w_p = 2 * math.pi / tp
+    w0 = w_p + w_p**2 * vessel.forward_speed / 9.81
+    res = expm(np.array([[0.0, 1.0], [-w0**2, -2 * zeta * w0]]) * dt)
+    big = np.zeros((ns + 2 * n, ns + 2 * n))
+    big[:ns, :ns] = a
+    gsum = d.gamma0 + d.gamma1
+    rows = np.zeros(n)
+    for name, arm in (("Heave", 1.0), ("Pitch", -float(passenger[0]))):
+        rows[vessel.dofs.index(name)] = arm
+    c_acc = np.concatenate([md["c_acc"], np.zeros(2 * n)])
+    for i in range(n):
+        j = ns + 2 * i
+        big[j:j + 2, j:j + 2] = res
+        big[:nz, j] = gsum[:, i]
+        c_acc[j] = rows @ d.b[n:2 * n][:, i]
+    bb = np.vstack([b, np.zeros((2 * n, md["m"]))])
+    meas = np.zeros((2 * n + 1 + md["m"], ns + 2 * n))
+    meas[:2 * n, :2 * n] = np.eye(2 * n)
+    meas[2 * n] = c_acc
+    meas[2 * n + 1:, nz:nz + md["m"]] = np.eye(md["m"])
+    return big, bb, c_acc, meas, md
 
-    def reset(self) -> None:
-        self._xi = np.zeros(self.model["n_memory"])
 
-    def _state(self, obs) -> np.ndarray:
-        n = self.model["n"]
-        x, v = np.asarray(obs[0:2], float), np.asarray(obs[2:4], float)
-        s = np.concatenate([x, v, self._xi, np.asarray(obs[6:8], float)])
-        am, bm = self.model["memory"]
-        self._xi = am @ self._xi + bm @ np.concatenate([x, v])  # for the next step
-        assert n == 2
-        return s
-
-    def _action(self, u) -> np.ndarray:
-        return np.clip((np.asarray(u, float) - self.bias) / self.bias, -1.0, 1.0).astype(np.float32)
-
-
-def _weighted(md, dt):
-    """The model with the Wf filter on the passenger acceleration appended: (A, B, c_w) with
-    a_w = c_w·(s, w) — the env's reward term, so the LQR minimises what the env scores."""
+def _weighted(a, b, c, dt):
+    """The plant with the Wf filter on its output a = c·s appended: (A, B, c_w) with
+    a_w = c_w·(s, w) — the env's reward term, so the design minimises what the env scores."""
     from seakeep.sim.comfort import WfFilter
 
     wf = WfFilter(dt, 1)
     aw, bw, cw, dw = wf._at.T, wf._b, wf._c, wf._d
-    a, b, c = md["A"], md["B"], md["c_acc"]
     ns, nw = a.shape[0], aw.shape[0]
     a2 = np.zeros((ns + nw, ns + nw))
     a2[:ns, :ns], a2[ns:, :ns], a2[ns:, ns:] = a, np.outer(bw, c), aw
@@ -187,56 +193,92 @@ def _weighted(md, dt):
     return a2, b2, np.concatenate([dw * c, cw]), wf
 
 
+class _ModelBased(Controller):
+    """Shared by LQR and MPC: the plant with the wave disturbance (:func:`_plant`), the
+    equilibrium under the bias, and a steady-state Kalman estimator of the whole state —
+    memory states and wave force included — from the measured motions, passenger acceleration
+    and tab deflections."""
+
+    def __init__(self, vessel, *, rho: float = 1.0, design_tp: float = 11.0, zeta: float = 0.3,
+                 disturbance=(1e5, 1e6), **kw):
+        super().__init__(vessel, **kw)
+        self.rho = float(rho)
+        a, b, c, meas, md = _plant(vessel, self.dt, self.passenger, tab_input="command", tp=design_tp, zeta=zeta)
+        self.model, self.plant = md, (a, b, c, meas)
+        self._design = dict(tp=design_tp, zeta=zeta)
+        ns, n, m = md["A"].shape[0], md["n"], md["m"]
+        self.u_b = np.full(m, self.bias)
+        self.s_b = np.zeros(a.shape[0])
+        self.s_b[:ns] = np.linalg.solve(np.eye(ns) - md["A"], md["B"] @ self.u_b)
+        q = np.zeros_like(a)
+        q[:ns, :ns] = 1e-10 * np.eye(ns)
+        for i in range(n):
+            q[ns + 2 * i + 1, ns + 2 * i + 1] = float(disturbance[i]) ** 2 * self.dt
+        r = np.diag([1e-6] * (2 * n) + [1e-4] + [1e-8] * m)  # m and rad; m/s, rad/s; m/s²; rad
+        p = solve_discrete_are(a.T, meas.T, q, r)
+        self._gain_kf = p @ meas.T @ np.linalg.inv(meas @ p @ meas.T + r)
+        self.reset()
+
+    def reset(self) -> None:
+        self._xh = self.s_b.copy()
+        self._u = self.u_b.copy()
+        if hasattr(self, "_wf"):
+            self._wf.reset()
+
+    def _estimate(self, obs) -> np.ndarray:
+        """The state estimate after the measurement ``obs`` (then advanced by the command given)."""
+        a, b, _, meas = self.plant
+        y = np.array([obs[0], obs[1], obs[2], obs[3], obs[5], obs[6], obs[7]], float)
+        self._xh = self._xh + self._gain_kf @ (y - meas @ self._xh)
+        return self._xh
+
+    def _commit(self, u) -> np.ndarray:
+        a, b, _, _ = self.plant
+        u = np.clip(np.asarray(u, float), 0.0, self.model["tabs"].max_deflection)
+        self._xh = a @ self._xh + b @ u
+        self._u = u
+        return self._action(u)
+
+    def _filtered(self, obs) -> np.ndarray:
+        w = self._wf.state[0].copy()
+        self._wf.step(np.array([float(obs[5])]))
+        return w
+
+    def _action(self, u) -> np.ndarray:
+        return np.clip((np.asarray(u, float) - self.bias) / self.bias, -1.0, 1.0).astype(np.float32)
+
+
 class LQR(_ModelBased):
-    """Discrete LQR on :func:`linear_model` with the Wf filter appended: min Σ a_w² + ρ |u − u_b|²
-    (a_w the Wf-weighted passenger acceleration [m/s²], u the commands [rad]); the filter's
-    states run on the measured passenger acceleration."""
+    """LQR state feedback on the plant with the Wf filter appended, min Σ a_w² + ρ |u − u_b|²
+    (a_w the Wf-weighted passenger acceleration [m/s²], u the commands [rad]), on the Kalman
+    estimate (an LQG design: the estimator's wave-disturbance states let it counter the waves'
+    force it sees building up)."""
 
     name = "lqr"
 
-    def __init__(self, vessel, *, rho: float = 1.0, rho_rate: float = 0.0, q_pitch_rate: float = 0.0, **kw):
+    def __init__(self, vessel, *, rho: float = 1.0, **kw):
         super().__init__(vessel, rho=rho, **kw)
-        a2, b2, cw, self._wf = _weighted(self.model, self.dt)
-        m = self.model["m"]
-        self.rho_rate = float(rho_rate)
-        # with the last command as a state and its change as the input: ρ |u − u_b|² + ρ_rate |Δu|²
-        n2 = a2.shape[0]
-        a3 = np.block([[a2, b2], [np.zeros((m, n2)), np.eye(m)]])
-        b3 = np.vstack([b2, np.eye(m)])
-        q = np.zeros((n2 + m, n2 + m))
-        q[:n2, :n2] = np.outer(cw, cw)
-        q[n2:, n2:] = self.rho * np.eye(m)
-        i_q = self.model["n"] + 1  # the pitch rate in the state (x, ẋ, …): damping weighted directly
-        q[i_q, i_q] += float(q_pitch_rate)
-        q += 1e-12 * np.eye(n2 + m)
-        r = max(self.rho_rate, 1e-9) * np.eye(m)
-        p = solve_discrete_are(a3, b3, q, r)
-        self.K = np.linalg.solve(r + b3.T @ p @ b3, b3.T @ p @ a3)
-        self._ns = self.model["A"].shape[0]
-
-    def reset(self) -> None:
-        super().reset()
-        if hasattr(self, "_wf"):
-            self._wf.reset()
-        self._u = np.zeros(self.model["m"])  # the last command's deviation from the bias
+        a, b, c, _ = self.plant
+        a2, b2, cw, self._wf = _weighted(a, b, c, self.dt)
+        q = np.outer(cw, cw) + 1e-12 * np.eye(cw.size)
+        r = self.rho * np.eye(self.model["m"])
+        p = solve_discrete_are(a2, b2, q, r)
+        self.K = np.linalg.solve(r + b2.T @ p @ b2, b2.T @ p @ a2)
 
     def __call__(self, obs) -> np.ndarray:
-        s = self._state(obs)
-        w = self._wf.state[0].copy()
-        self._wf.step(np.array([float(obs[5])]))  # the filter state for the next step
-        ds = np.concatenate([s - self.s_b, w, self._u])
-        top = self.model["tabs"].max_deflection
-        self._u = np.clip(self._u - self.K @ ds, -self.u_b, top - self.u_b)  # what the tabs can be asked
-        return self._action(self.u_b + self._u)
+        xh = self._estimate(obs)
+        ds = np.concatenate([xh - self.s_b, self._filtered(obs)])
+        return self._commit(self.u_b - self.K @ ds)
 
 
 class MPC(_ModelBased):
-    """Model-predictive control over ``horizon`` steps: it plans the tab deflections' changes
-    v_k (the model with ``tab_input="increment"``) to minimise Σ a_w² + ρ |δ − δ_b|² + ρ_v |v|²
-    plus the infinite-horizon cost-to-go at the end (the DARE's),
-    with |v_k| ≤ δ̇_max dt and 0 ≤ δ_k ≤ δ_max as constraints — the servo's limits, so the plan is
-    what the tabs can do — condensed to a QP in v and solved each step by qpOASES through casadi
-    (warm-started); the command is then δ_0 + v_0/(1 − e^{−dt/τ}). ``solve_times`` [s] are kept."""
+    """Model-predictive control on the Kalman estimate: over ``horizon`` steps it plans the tab
+    deflections' changes v_k (the plant with ``tab_input="increment"``, the wave disturbance
+    predicted by its resonator) to minimise Σ a_w² + ρ |δ − δ_b|² + ρ_v |v|² plus the
+    infinite-horizon cost-to-go at the end (the DARE's), with |v_k| ≤ δ̇_max dt and
+    0 ≤ δ_k ≤ δ_max — the servo's limits, so the plan is what the tabs can do — condensed to a QP
+    in v and solved each step by qpOASES through casadi (warm-started); the command is then
+    δ_0 + v_0/(1 − e^{−dt/τ}). ``solve_times`` [s] are kept."""
 
     name = "mpc"
 
@@ -245,10 +287,10 @@ class MPC(_ModelBased):
         import casadi as ca
 
         super().__init__(vessel, rho=rho, **kw)
-        inc = linear_model(vessel, self.dt, passenger=self.passenger, tab_input="increment")
-        a, b, c, self._wf = _weighted(inc, self.dt)
-        ns_model = inc["A"].shape[0]
-        ns, m, h = a.shape[0], inc["m"], int(horizon)
+        a0, b0, c0, _, inc = _plant(vessel, self.dt, self.passenger, tab_input="increment", **self._design)
+        a, b, c, self._wf = _weighted(a0, b0, c0, self.dt)
+        ns_model, m, h = inc["A"].shape[0], inc["m"], int(horizon)
+        ns = a.shape[0]
         self.horizon, self._lag = h, inc["lag"]
         powers = [np.eye(ns)]
         for _ in range(h):
@@ -260,23 +302,18 @@ class MPC(_ModelBased):
                 gam[k, :, j * m:(j + 1) * m] = powers[k - j] @ b
         d_idx = slice(ns_model - m, ns_model)
         c_rows = np.einsum("i,kij->kj", c, gam)
-        self._c_phi = np.einsum("i,kij->kj", c, phi)
-        self._c_rows = c_rows
+        self._c_phi, self._c_rows = np.einsum("i,kij->kj", c, phi), c_rows
         delta = gam[:, d_idx, :].reshape(h * m, h * m)  # δ_k − δ_b rows (deviations)
         self._delta_phi = phi[:, d_idx, :].reshape(h * m, ns)
         hess = c_rows.T @ c_rows + self.rho * delta.T @ delta + float(rho_rate) * np.eye(h * m)
         self._hd = 2.0 * self.rho * delta
-        # terminal cost: the infinite-horizon cost-to-go of the same problem (DARE), so the plan
-        # is not myopic about the slow memory and the tabs' drift
         e_d = np.zeros((m, ns))
         e_d[:, d_idx] = np.eye(m)
         q = np.outer(c, c) + self.rho * e_d.T @ e_d + 1e-12 * np.eye(ns)
         p_term = solve_discrete_are(a, b, q, max(float(rho_rate), 1e-9) * np.eye(m))
-        g_h, phi_h = gam[-1], phi[-1]
-        hess = hess + g_h.T @ p_term @ g_h
-        self._g_term = 2.0 * g_h.T @ p_term @ phi_h
-        self._h = 2.0 * hess
-        self._a_con = delta
+        hess = hess + gam[-1].T @ p_term @ gam[-1]
+        self._g_term = 2.0 * gam[-1].T @ p_term @ phi[-1]
+        self._h, self._a_con = 2.0 * hess, delta
         tabs = inc["tabs"]
         self._dmax, self._rate = tabs.max_deflection, tabs.rate_limit * self.dt
         self._db = self.s_b[d_idx]
@@ -286,28 +323,21 @@ class MPC(_ModelBased):
         self.solve_times = []
         self._warm = np.zeros(h * m)
 
-    def reset(self) -> None:
-        super().reset()
-        if hasattr(self, "_wf"):
-            self._wf.reset()
-
     def __call__(self, obs) -> np.ndarray:
         m, h = self.model["m"], self.horizon
-        w = self._wf.state[0].copy()
-        self._wf.step(np.array([float(obs[5])]))
-        s0 = np.concatenate([self._state(obs) - self.s_b, w])  # deviations from the equilibrium at the bias
+        xh = self._estimate(obs)
+        s0 = np.concatenate([xh - self.s_b, self._filtered(obs)])  # deviations from the equilibrium at the bias
         free_d = self._delta_phi @ s0  # δ_k − δ_b with no change planned
         g = 2.0 * self._c_rows.T @ (self._c_phi @ s0) + self._hd.T @ free_d + self._g_term @ s0
         db = np.tile(self._db, h)
-        lba, uba = -db - free_d, self._dmax - db - free_d
         t0 = time.perf_counter()
-        sol = self._solver(h=self._h, g=g, a=self._a_con, lba=lba, uba=uba, lbx=-self._rate, ubx=self._rate,
-                           x0=self._warm)
+        sol = self._solver(h=self._h, g=g, a=self._a_con, lba=-db - free_d, uba=self._dmax - db - free_d,
+                           lbx=-self._rate, ubx=self._rate, x0=self._warm)
         self.solve_times.append(time.perf_counter() - t0)
         v = np.asarray(sol["x"]).ravel()
         self._warm = np.concatenate([v[m:], np.zeros(m)])
         d0 = np.asarray(obs[6:8], float)
-        return self._action(d0 + v[:m] / self._lag)
+        return self._commit(d0 + v[:m] / self._lag)
 
 
 CONTROLLERS = {"passive": Passive, "pid": PitchRatePID, "lqr": LQR, "mpc": MPC}
