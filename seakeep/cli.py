@@ -343,6 +343,28 @@ def _cmd_simulate(args) -> int:
     return 0
 
 
+def _cmd_env_evaluate(args) -> int:
+    """seakeep env evaluate: controllers against passive tabs."""
+    import json
+
+    from seakeep.envs.evaluate import evaluate, format_table
+
+    names = ["passive"] + (args.controller or ["pid", "lqr", "mpc"])
+    if args.episodes < 1 or args.steps < 8:
+        from seakeep.errors import InputError
+
+        raise InputError(f"--episodes must be >= 1 and --steps >= 8; got {args.episodes}, {args.steps}.")
+    res = evaluate(names, episodes=args.episodes, seed=args.seed, steps=args.steps, progress=True)
+    print(f"seakeep/TrimTab-v0: {args.episodes} episodes of {args.steps * 0.05:g} s, seeds {args.seed}-"
+          f"{args.seed + args.episodes - 1} (Hs 1.5-3 m, Tp 10-12 s, heading 165-195 deg drawn per seed), "
+          "MSI at the passenger point (10 m forward of the origin)")
+    print(format_table(res))
+    if args.json:
+        Path(args.json).write_text(json.dumps({k: {**v, "msi": v["msi"].tolist()} for k, v in res.items()}, indent=2))
+        print(f"wrote {args.json}")
+    return 0
+
+
 def _recorders(args) -> list:
     """The logging sinks asked for with --mcap and --rrd."""
     from seakeep.sim import McapRecorder, RerunRecorder
@@ -644,6 +666,20 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("--tolerance", type=float, default=0.0,
                    help="largest difference --resimulate accepts (default 0: bit-identical)")
     r.set_defaults(func=_cmd_replay)
+
+    e = sub.add_parser("env", help="the ride-control env: evaluate controllers",
+                       description="Ride control of the built-in vessel (seakeep/TrimTab-v0).")
+    esub = e.add_subparsers(dest="env_command", required=True)
+    ev = esub.add_parser("evaluate", help="controllers against passive tabs on seeded episodes",
+                         description="Run each controller and passive tabs on the same seeded episodes of "
+                                     "seakeep/TrimTab-v0 and print MSI, RMS accelerations and tab use.")
+    ev.add_argument("--controller", action="append", choices=("pid", "lqr", "mpc"),
+                    help="controller(s) to compare with passive tabs (repeat; default pid, lqr, mpc)")
+    ev.add_argument("--episodes", type=int, default=20, help="episodes (seeds seed … seed + episodes − 1)")
+    ev.add_argument("--seed", type=int, default=0, help="first seed (default 0)")
+    ev.add_argument("--steps", type=int, default=2400, help="steps of 0.05 s per episode (default 2400: 120 s)")
+    ev.add_argument("--json", metavar="OUT.json", help="also write the results as JSON")
+    ev.set_defaults(func=_cmd_env_evaluate)
 
     d = sub.add_parser("demo", help="the main job on the built-in vessel",
                        description="Run the seakeep pipeline on the built-in fast vessel.")
