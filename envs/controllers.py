@@ -11,7 +11,7 @@ Each controller maps the env's observation to its action (``controller(obs) -> a
   Wf-weighted passenger acceleration² plus ρ × the commands', on a steady-state Kalman estimate
   of the state with the waves' force as a resonator disturbance (LQG).
 - :class:`MPC` — the same plant, estimator and cost over a horizon as a condensed QP (casadi,
-  qpOASES), planning the deflections within their range and rate limits; the solve time is kept
+  DAQP), planning the deflections within their range and rate limits; the solve time is kept
   (``solve_times``).
 """
 
@@ -99,12 +99,16 @@ class Controller:
 
     def for_simulate(self):
         """``state -> commands`` for :func:`seakeep.sim.simulate` (called every simulator step;
-        use the simulator's step equal to the controller's ``dt``)."""
+        use the simulator's step equal to the controller's ``dt``): the env's observation built
+        from the simulator's state (accelerations at the bow, 0.4 L, and the passenger point)."""
         self.reset()
 
+        bow = 0.4 * self.vessel.length if self.vessel is not None else 16.0
+
         def control(state):
-            x, v = state["position"], state["velocity"]
-            obs = np.array([x[0], x[1], v[0], v[1], 0.0, 0.0, *np.concatenate(state["actuators"])], np.float32)
+            x, v, acc = state["position"], state["velocity"], state["acceleration"]
+            obs = np.array([x[0], x[1], v[0], v[1], acc[0] - bow * acc[1], acc[0] - self.passenger[0] * acc[1],
+                            *np.concatenate(state["actuators"])], np.float32)
             a = np.clip(np.asarray(self(obs), float), -1.0, 1.0)
             return [self.bias + a * self.bias]
 
@@ -277,13 +281,14 @@ class MPC(_ModelBased):
     predicted by its resonator) to minimise Σ a_w² + ρ |δ − δ_b|² + ρ_v |v|² plus the
     infinite-horizon cost-to-go at the end (the DARE's), with |v_k| ≤ δ̇_max dt and
     0 ≤ δ_k ≤ δ_max — the servo's limits, so the plan is what the tabs can do — condensed to a QP
-    in v and solved each step by qpOASES through casadi (warm-started); the command is then
-    δ_0 + v_0/(1 − e^{−dt/τ}). ``solve_times`` [s] are kept."""
+    in v and solved each step by DAQP through casadi (``solver="qpoases"`` works too, but prints
+    its licence banner on first use); the command is then δ_0 + v_0/(1 − e^{−dt/τ}).
+    ``solve_times`` [s] are kept."""
 
     name = "mpc"
 
     def __init__(self, vessel, *, horizon: int = 50, rho: float = 1.0, rho_rate: float = 1e-3,
-                 solver: str = "qpoases", **kw):
+                 solver: str = "daqp", **kw):
         import casadi as ca
 
         super().__init__(vessel, rho=rho, **kw)

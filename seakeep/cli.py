@@ -503,6 +503,31 @@ def _demo_simulation(out) -> None:
     _print_summary(run)
     print(f"wrote {out / 'demo.nc'}, {out / 'demo.mcap'} (Foxglove, or: seakeep replay {out / 'demo.mcap'}) and "
           f"{out / 'demo.rrd'} (open with: rerun {out / 'demo.rrd'})")
+    _demo_ride_control(vessel, sea)
+
+
+def _demo_ride_control(vessel, sea) -> None:
+    """Passive tabs against the LQR and the MPC on the demo's sea: one line each."""
+    import numpy as np
+
+    from seakeep.envs.controllers import LQR, MPC, Passive
+    from seakeep.sim import simulate
+
+    print("\nride control on the same sea (10 minutes, tabs at 7.5 deg passive; control step 0.05 s; "
+          "passenger 10 m forward of the origin)")
+    print(f"{'controller':<10} {'MSI passenger [%]':>18} {'RMS a passenger [m/s^2]':>24} {'RMS a bow [m/s^2]':>18} "
+          f"{'tab use [deg]':>14}")
+    base = None
+    pts = {"passenger": (10.0, 0.0), "bow": (16.0, 0.0)}
+    for ctl in (Passive(vessel), LQR(vessel), MPC(vessel, horizon=30)):
+        run = simulate(vessel, sea, duration=600.0, dt=0.05, seed=1, controller=ctl.for_simulate(), points=pts)
+        m = float(run["msi"].sel(point="passenger"))
+        base = m if base is None else base
+        acc = run["vertical_acceleration"].values[1200:]
+        use = np.degrees(np.abs(run["actuator"].values[1200:] - ctl.bias).mean())
+        rel = "" if ctl.name == "passive" else f"  ({(m / base - 1) * 100:+.1f} %)"
+        print(f"{ctl.name:<10} {m:>18.2f} {np.sqrt((acc[:, 0] ** 2).mean()):>24.3f} "
+              f"{np.sqrt((acc[:, 1] ** 2).mean()):>18.3f} {use:>14.2f}{rel}")
 
 
 def _cache_hint() -> str:

@@ -70,7 +70,7 @@ def test_feedback_controllers_do_better_than_passive_tabs(env):
 
 def test_mpc_keeps_the_limits_and_solves_within_the_control_step(env):
     """The MPC's plan respects 0 … 15° and 20°/s, so the tabs follow it; each QP (horizon 50,
-    qpOASES) solves well within the 0.05 s control step."""
+    DAQP) solves well within the 0.05 s control step."""
     v = env.core.vessel
     ctl = MPC(v, horizon=50)
     obs, _ = env.reset(seed=4)

@@ -1,0 +1,97 @@
+"""Benchmark: the ride-control env (issue 8).
+
+1. single env: steps per second of ``gymnasium.make("seakeep/TrimTab-v0")`` (with the wrappers
+   gymnasium adds) against ``gymnasium.make("Pendulum-v1")`` measured in the same run — the
+   target is a step within 3× of Pendulum's; the unwrapped envs too;
+2. vector env: ``gymnasium.make_vec("seakeep/TrimTab-v0", num_envs=1024,
+   vectorization_mode="vector_entry_point")`` env-steps per second (target ≥ 100 000), beside
+   gymnasium's SyncVectorEnv of 16 Pendulums;
+3. the MPC's QP solve time per step (horizon 50, DAQP through casadi).
+
+Prints a table and writes JSON (``bench/results/envs.json``). One core:
+``OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 python3 bench/envs.py``.
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+
+def _rate(env, steps, action):
+    env.reset(seed=0)
+    for _ in range(50):
+        env.step(action)
+    t0 = time.perf_counter()
+    for _ in range(steps):
+        _, _, term, trunc, _ = env.step(action)
+        if term or trunc:
+            env.reset()
+    return steps / (time.perf_counter() - t0)
+
+
+def main() -> int:
+    import gymnasium as gym
+
+    import seakeep.envs  # noqa: F401
+    from seakeep.envs import TrimTabEnv
+    from seakeep.envs.controllers import MPC
+
+    rows = []
+    pend = gym.make("Pendulum-v1")
+    ride = gym.make("seakeep/TrimTab-v0")
+    p_rate = _rate(pend, 20000, np.zeros(1, np.float32))
+    r_rate = _rate(ride, 10000, np.zeros(2, np.float32))
+    rows.append({"case": "Pendulum-v1 (gym.make)", "steps_per_s": p_rate})
+    rows.append({"case": "seakeep/TrimTab-v0 (gym.make)", "steps_per_s": r_rate, "vs_pendulum_cost": p_rate / r_rate})
+    pu, ru = _rate(pend.unwrapped, 20000, np.zeros(1, np.float32)), _rate(ride.unwrapped, 10000, np.zeros(2, np.float32))
+    rows.append({"case": "Pendulum-v1 (unwrapped)", "steps_per_s": pu})
+    rows.append({"case": "seakeep/TrimTab-v0 (unwrapped)", "steps_per_s": ru, "vs_pendulum_cost": pu / ru})
+
+    n = 1024
+    venv = gym.make_vec("seakeep/TrimTab-v0", num_envs=n, vectorization_mode="vector_entry_point")
+    venv.reset(seed=0)
+    act = np.zeros((n, 2), np.float32)
+    for _ in range(5):
+        venv.step(act)
+    k = 100
+    t0 = time.perf_counter()
+    for _ in range(k):
+        venv.step(act)
+    v_rate = n * k / (time.perf_counter() - t0)
+    rows.append({"case": f"TrimTab-v0 vector env, {n} envs (env-steps)", "steps_per_s": v_rate})
+    sync = gym.make_vec("Pendulum-v1", num_envs=16, vectorization_mode="sync")
+    sync.reset(seed=0)
+    sa = np.zeros((16, 1), np.float32)
+    t0 = time.perf_counter()
+    for _ in range(2000):
+        sync.step(sa)
+    rows.append({"case": "Pendulum-v1 SyncVectorEnv, 16 envs (env-steps)", "steps_per_s": 16 * 2000 / (time.perf_counter() - t0)})
+
+    env = TrimTabEnv()
+    ctl = MPC(env.core.vessel, horizon=50)
+    obs, _ = env.reset(seed=1)
+    for _ in range(600):
+        obs, *_ = env.step(ctl(obs))
+    st = np.array(ctl.solve_times) * 1e3
+    mpc = {"median_ms": float(np.median(st)), "p99_ms": float(np.percentile(st, 99)), "max_ms": float(st.max()),
+           "states": int(ctl._h.shape[0] // 2), "horizon": 50}
+
+    print(f"{'case':<50} {'steps/s':>10} {'cost vs Pendulum':>17}")
+    for r in rows:
+        extra = f"{r['vs_pendulum_cost']:.2f}x" if "vs_pendulum_cost" in r else ""
+        print(f"{r['case']:<50} {r['steps_per_s']:>10.0f} {extra:>17}")
+    print(f"MPC (horizon 50, {ctl._a_con.shape[1]} decision variables, DAQP): median {mpc['median_ms']:.2f} ms, "
+          f"p99 {mpc['p99_ms']:.2f} ms, max {mpc['max_ms']:.2f} ms per step (control step 50 ms)")
+    sys.path.insert(0, str(Path(__file__).resolve().parent))
+    from _report import write
+
+    write("envs", {"rows": rows, "mpc": mpc, "targets": {"single_vs_pendulum": 3.0, "vector_env_steps_per_s": 100000}})
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
