@@ -78,7 +78,7 @@ def main() -> int:
         obs, *_ = env.step(ctl(obs))
     st = np.array(ctl.solve_times) * 1e3
     mpc = {"median_ms": float(np.median(st)), "p99_ms": float(np.percentile(st, 99)), "max_ms": float(st.max()),
-           "states": int(ctl._h.shape[0] // 2), "horizon": 50}
+           "states": int(ctl.plant[0].shape[0] + 8), "horizon": 50}
 
     print(f"{'case':<50} {'steps/s':>10} {'cost vs Pendulum':>17}")
     for r in rows:

@@ -97,3 +97,16 @@ def test_controllers_drive_simulate_too(env):
     act = run["actuator"].values
     assert act.min() >= 0.0 and act.max() <= v.actuators[0].max_deflection + 1e-9
     assert act[200:].std() > math.radians(0.5)
+
+
+def test_lqr_lowers_the_passengers_msi_by_more_than_ten_percent_over_twenty_episodes():
+    """The issue's criterion: default vessel, Fn 0.57, head seas (Hs 1.5–3 m, Tp 10–12 s,
+    heading 165–195° drawn per seed), 20 seeded 120 s episodes: the LQR's mean MSI at the
+    passenger point is at least 10 % below passive tabs' (measured: −16.5 %, paired −18.0 ± 6.1 %),
+    and lower in every episode."""
+    from seakeep.envs.evaluate import evaluate
+
+    res = evaluate(("passive", "lqr"), episodes=20, seed=0)
+    p, q = res["passive"]["msi"], res["lqr"]["msi"]
+    assert q.mean() <= 0.9 * p.mean(), (q.mean(), p.mean())
+    assert np.all(q < p)

@@ -101,3 +101,31 @@ def test_vector_env_is_the_single_envs_step_for_step_with_autoreset():
             assert vrew[i] == pytest.approx(r, rel=1e-9, abs=1e-12)
             assert (bool(vterm[i]), bool(vtrunc[i])) == (term, trunc)
     assert resets == 2 * n
+
+
+def test_rerun_logging_wrapper_records_each_episode(tmp_path):
+    """RerunLogging: one .rrd (and .mcap) per episode with every step — the starting state and
+    the 80 steps — and the reward terms the env returned, read back from the MCAP exactly."""
+    import os
+
+    from seakeep.envs.wrappers import RerunLogging
+    from seakeep.sim import read_log
+
+    os.environ.setdefault("CI", "true")
+    env = RerunLogging(TrimTabEnv(), tmp_path, mcap=True)
+    rewards = []
+    for ep in range(2):
+        env.reset(seed=ep)
+        got = []
+        for _ in range(80):
+            _, r, _, _, info = env.step(np.array([0.3, -0.2], np.float32))
+            got.append((r, info["accel_term"], info["rate_term"]))
+        rewards.append(np.array(got))
+    env.close()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["episode_0000.mcap", "episode_0000.rrd",
+                                                          "episode_0001.mcap", "episode_0001.rrd"]
+    for ep in range(2):
+        log = read_log(tmp_path / f"episode_{ep:04d}.mcap")
+        assert log.sizes["time"] == 81
+        np.testing.assert_array_equal(log["reward"].values[1:], rewards[ep])
+        assert np.all(np.isnan(log["reward"].values[0]))

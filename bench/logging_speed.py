@@ -1,4 +1,5 @@
-"""Benchmark: logging a run (issue 7).
+"""Benchmark: logging a run (issue 7). (Not ``bench/logging.py``: a script's folder comes first on
+``sys.path``, and a ``logging.py`` there shadows the standard library's for every script in it.)
 
 Case: the default vessel (40 m, Fn 0.57, 2.5D radiation), heave and pitch, JONSWAP Hs 2 m,
 Tp 10 s, 200 components, 600 s at 100 Hz (dt = 0.01 s, 60 001 samples), all channels, both
@@ -10,7 +11,7 @@ sinks (MCAP and rerun .rrd), in two modes:
    is several times faster than any per-sample log of exact float64 JSON can be written.
 
 Each row is the best of three. Prints a table and writes JSON (``bench/results/logging.json``).
-One core: ``OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 python3 bench/logging.py``.
+One core: ``OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 python3 bench/logging_speed.py``.
 """
 
 from __future__ import annotations
@@ -18,16 +19,12 @@ from __future__ import annotations
 import os
 import sys
 
-# this file's name is the standard library's `logging`: keep its folder off the import path
-_HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path[:] = [p for p in sys.path if os.path.abspath(p or ".") != _HERE]
+import math
+import tempfile
+import time
+from pathlib import Path
 
-import math  # noqa: E402
-import tempfile  # noqa: E402
-import time  # noqa: E402
-from pathlib import Path  # noqa: E402
-
-import numpy as np  # noqa: E402
+import numpy as np
 
 
 def main() -> int:
