@@ -450,7 +450,8 @@ def _cmd_demo(args) -> int:
     _demo_2p5d(hull, speed, out)
     _demo_fit(ds, mass, out)
     _demo_simulation(out)
-    print("(logging to rerun/MCAP and the ride-control envs join this job as their issues land.)")
+    print(f"\ndone: everything is in {out}/ (the env: python3 -c 'import gymnasium, seakeep.envs; "
+          "gymnasium.make(\"seakeep/TrimTab-v0\")'; seakeep env evaluate compares the controllers)")
     return 0
 
 

@@ -77,6 +77,11 @@ def test_demo_writes_the_default_hull(tmp_path):
         np.testing.assert_array_equal(logged["position"].values, run["position"].values)
     assert (tmp_path / "demo" / "demo.rrd").stat().st_size > 100_000
     assert "MSI at bow" in res.stdout and "rerun " in res.stdout
+    # the ride-control comparison on the demo's sea: LQR and MPC lines, each below passive
+    import re
+
+    changes = {m.group(1): float(m.group(2)) for m in re.finditer(r"^(lqr|mpc)\s.*\(([+-][\d.]+) %\)$", res.stdout, re.M)}
+    assert set(changes) == {"lqr", "mpc"} and all(c < -5.0 for c in changes.values()), changes
 
 
 def test_simulate_runs_a_config_file(tmp_path):
