@@ -110,3 +110,27 @@ def test_lqr_lowers_the_passengers_msi_by_more_than_ten_percent_over_twenty_epis
     p, q = res["passive"]["msi"], res["lqr"]["msi"]
     assert q.mean() <= 0.9 * p.mean(), (q.mean(), p.mean())
     assert np.all(q < p)
+
+
+def test_the_cem_examples_batched_returns_are_the_single_envs(env):
+    """examples/cem_policy.py scores a population in one vector env: each candidate's return
+    there equals its return in a single env on the same seed; a zero policy is passive tabs."""
+    import importlib.util
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parents[2] / "examples" / "cem_policy.py"
+    spec = importlib.util.spec_from_file_location("cem_policy", path)
+    cem = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(cem)
+    thetas = np.random.default_rng(1).normal(0, 0.5, (2, 18))
+    batched = cem.batched_returns(thetas, np.array([1000]), 40)
+    for theta, want in zip(thetas, batched):
+        pol = cem.LinearPolicy(theta)
+        obs, _ = env.reset(seed=1000)
+        total = 0.0
+        for _ in range(40):
+            obs, r, *_ = env.step(pol(obs))
+            total += r
+        assert total == pytest.approx(want, rel=1e-6)
+    obs, _ = env.reset(seed=3)
+    np.testing.assert_array_equal(cem.LinearPolicy(np.zeros(18))(obs), Passive(env.core.vessel)(obs))
