@@ -98,6 +98,8 @@ class RideCore:
         self.sim.reset(idx)
         self.wf.reset(idx)
         self.msi.reset(idx)
+        self._m1 = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0]  # one copy's running MSI sums (see step_one)
+        self._acc_one = None
 
     # -- step ----------------------------------------------------------------------------------
     def command(self, action) -> np.ndarray:
@@ -123,6 +125,73 @@ class RideCore:
         terminated = diverged | ~np.isfinite(pitch) | (np.abs(pitch) > self.max_pitch)
         return accel + rate_term, terminated, {"accel_term": accel, "rate_term": rate_term, "a_w": a_w,
                                                "msi": self.msi.value()}
+
+    # -- one copy, fast: the single env's step (the same arithmetic as step/observe) ----------
+    def _fuse_one(self):
+        d = self.sim.disc
+        n = d.n
+        rows_a, rows_f = d.a[n:2 * n], d.b[n:2 * n]
+        pts = np.array([[1.0, -self.bow[0]], [1.0, -self.passenger[0]]])  # heave − x pitch
+        wf = self.wf
+        self._one = (pts @ rows_a, pts @ rows_f, wf._at.T.copy(), wf._b, wf._c, wf._d,
+                     self.observation_space.low.astype(float), self.observation_space.high.astype(float))
+        self._lo_list = self.observation_space.low.astype(float).tolist()
+        self._hi_list = self.observation_space.high.astype(float).tolist()
+
+    def step_one(self, action):
+        """:meth:`step` for the single env: (reward, terminated, info) as floats."""
+        if getattr(self, "_one", None) is None:
+            self._fuse_one()
+        acc_z, acc_f, aw, bw, cw, dw, _, _ = self._one
+        s = self.sim
+        a = action
+        cmd = (self.bias + min(max(float(a[0]), -1.0), 1.0) * self.bias,
+               self.bias + min(max(float(a[1]), -1.0), 1.0) * self.bias)
+        d0, d1 = float(s.act[0, 0]), float(s.act[0, 1])
+        diverged = False
+        try:
+            s.step_one(cmd)
+        except ComputationError:
+            diverged = True
+        accs = acc_z @ s.z[0] + acc_f @ s._f_now[0]
+        self._acc_one = accs
+        a_p = float(accs[1])
+        w = self.wf.state[0]
+        a_w = float(cw @ w) + dw * a_p
+        self.wf.state[0] = aw @ w + bw * a_p
+        m = self._m1
+        if m[0] > 0:
+            m[4] += (a_p - m[5]) ** 2
+        m[0] += 1.0
+        m[1] += a_p
+        m[2] += a_p * a_p
+        m[3] += abs(a_p)
+        m[5] = a_p
+        msi = self.msi._scalar(m[0], m[1], m[2], m[3], m[4])
+        r0 = (float(s.act[0, 0]) - d0) / self.dt / self.tabs.rate_limit
+        r1 = (float(s.act[0, 1]) - d1) / self.dt / self.tabs.rate_limit
+        accel = -a_w * a_w
+        rate_term = -self.rate_penalty * (r0 * r0 + r1 * r1)
+        pitch = float(s.z[0, 1])
+        terminated = diverged or not math.isfinite(pitch) or abs(pitch) > self.max_pitch
+        return accel + rate_term, terminated, {"accel_term": accel, "rate_term": rate_term, "a_w": a_w, "msi": msi}
+
+    def observe_one(self) -> np.ndarray:
+        """:meth:`observe` for the single env."""
+        if getattr(self, "_one", None) is None:
+            self._fuse_one()
+        acc_z, acc_f, *_, lo, hi = self._one
+        s = self.sim
+        z = s.z[0]
+        accs = self._acc_one if self._acc_one is not None else acc_z @ z + acc_f @ s._f_now[0]
+        vals = [float(z[0]), float(z[1]), float(z[2]), float(z[3]), float(accs[0]), float(accs[1]),
+                float(s.act[0, 0]), float(s.act[0, 1])]
+        if self.preview:
+            rz = self.realizations[0]
+            vals += list(rz.elevation(s.time[0], np.array(self.preview), 0.0)) if rz is not None else [0.0] * len(self.preview)
+        if any(v < a or v > b for v, a, b in zip(vals, self._lo_list, self._hi_list)):
+            vals = [min(max(v, a), b) for v, a, b in zip(vals, self._lo_list, self._hi_list)]
+        return np.array(vals, np.float32)
 
     def _vertical(self, point) -> np.ndarray:
         acc = self.sim.acceleration
@@ -217,14 +286,12 @@ class TrimTabEnv(gym.Env):
         super().reset(seed=seed)
         self.core.draw(0, self.np_random, options)
         self.core.reset([0])
-        return self.core.observe()[0], {**self.core.seas[0], "msi": 0.0}
+        return self.core.observe_one(), {**self.core.seas[0], "msi": 0.0}
 
     def step(self, action):
-        reward, terminated, terms = self.core.step(np.asarray(action, float)[None])
-        obs = self.core.observe()[0]
-        info = {k: float(v[0]) for k, v in terms.items()}
+        reward, terminated, info = self.core.step_one(action)
         info.update(self.core.seas[0])
-        return obs, float(reward[0]), bool(terminated[0]), False, info
+        return self.core.observe_one(), reward, terminated, False, info
 
     def render(self):
         if self.render_mode != "rgb_array":

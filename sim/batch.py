@@ -8,6 +8,8 @@ product, the wave forces one (N, C) complex exponential and a contraction. Step 
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from seakeep.errors import ComputationError, InputError
@@ -46,6 +48,7 @@ class BatchSimulator:
         self._acc = None
         self._phit, self._g0t, self._g1t = self.disc.phi.T, self.disc.gamma0.T, self.disc.gamma1.T
         self._gain = self._linear_actuators()
+        self._one = None
 
     # -- waves and forces ------------------------------------------------------------------
     def set_waves(self, i: int, realization) -> None:
@@ -114,6 +117,42 @@ class BatchSimulator:
         self.z, self.time, self.act = z, t1, new
         self._f_now = fw1 + self._act_force(self.act)
         self._acc = None
+
+    def step_one(self, command) -> None:
+        """:meth:`step` for a batch of one with one linear actuator (a single env's step): the
+        same arithmetic with plain floats for the tabs and one fused matrix–vector product for
+        the state — a few µs instead of tens. Raises ComputationError on a non-finite state."""
+        if self._one is None:
+            self._one = self._fuse()
+        top, most, lag, gain, big = self._one
+        d0 = self.act[0]
+        new = np.empty_like(d0)
+        for j in range(d0.size):  # the servo: lag, rate limit, deflection limits (as TrimTabs.advance)
+            c = min(max(float(command[j]), 0.0), top)
+            st = min(max((c - d0[j]) * lag, -most), most)
+            new[j] = min(max(d0[j] + st, 0.0), top)
+        fa0 = d0 @ gain
+        t1 = self.time[0] + self._dt
+        fw1 = (np.exp(1j * t1 * self._we[0]) @ self._fx[0]).real
+        z = big @ np.concatenate((self.z[0], self._f_now[0], fw1, fa0))
+        if not np.isfinite(z).all():
+            raise ComputationError(f"the vessel diverged at t = {t1:.4g} s (non-finite state).")
+        self.z[0] = z
+        self.time[0] = t1
+        self.act[0] = new
+        self._f_now[0] = fw1 + new @ gain
+        self._acc = None
+
+    def _fuse(self):
+        acts = self.vessel.actuators
+        if self.n != 1 or len(acts) != 1 or self._gain is None or not hasattr(acts[0], "time_constant"):
+            raise InputError("step_one is for one copy with one linear servo actuator; use step().")
+        a = acts[0]
+        d = self.disc
+        # z' = Φ z + Γ₀ (f_now − fa0 + fa0) + Γ₁ (fw1 + fa0) = [Φ, Γ₀, Γ₁, Γ₁] (z, f_now, fw1, fa0)
+        big = np.hstack([d.phi, d.gamma0, d.gamma1, d.gamma1])
+        return (a.max_deflection, a.rate_limit * self._dt, 1.0 - math.exp(-self._dt / a.time_constant), self._gain,
+                big)
 
     # -- state --------------------------------------------------------------------------------
     @property

@@ -23,6 +23,7 @@ Spectra are one-sided, S(ω) [m² s/rad], with ∫S dω = Hs²/16:
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 
@@ -62,11 +63,26 @@ def jonswap(omega, *, hs: float, tp: float, gamma: float = 3.3) -> np.ndarray:
     if gamma < 1:
         raise InputError(f"gamma must be >= 1 (1 is Pierson–Moskowitz); got {gamma!r}.")
     wp = 2 * math.pi / tp
-    grid = np.linspace(0.2 * wp, 30 * wp, 60000)
-    norm = trapezoid(pierson_moskowitz(grid, hs=1.0, tp=tp) * _jonswap_shape(grid, wp, gamma), grid)
-    norm = norm / trapezoid(pierson_moskowitz(grid, hs=1.0, tp=tp), grid)
     w = np.asarray(omega, dtype=float)
-    return pierson_moskowitz(w, hs=hs, tp=tp) * _jonswap_shape(w, wp, gamma) / norm
+    return pierson_moskowitz(w, hs=hs, tp=tp) * _jonswap_shape(w, wp, gamma) / _jonswap_norm(float(gamma))
+
+
+@functools.lru_cache(maxsize=64)
+def _jonswap_norm(gamma: float) -> float:
+    """∫S_PM·γ^r / ∫S_PM — a function of γ only (both spectra scale with ω/ω_p), so computed
+    once per γ on a grid of ω/ω_p."""
+    grid = np.linspace(0.2, 30.0, 60000)
+    pm = pierson_moskowitz(grid, hs=1.0, tp=2 * math.pi)
+    return float(trapezoid(pm * _jonswap_shape(grid, 1.0, gamma), grid) / trapezoid(pm, grid))
+
+
+@functools.lru_cache(maxsize=64)
+def _range_of_peak(gamma: float) -> tuple:
+    """[ω_lo, ω_hi]/ω_p holding all but 0.1 % of a JONSWAP spectrum's variance at either end."""
+    grid = np.linspace(0.3, 20.0, 20000)
+    c = np.cumsum(jonswap(grid, hs=1.0, tp=2 * math.pi, gamma=gamma))
+    c /= c[-1]
+    return float(grid[np.searchsorted(c, 1e-3)]), float(grid[np.searchsorted(c, 1 - 1e-3)])
 
 
 def spreading(theta, *, s: float, mean_direction: float = 0.0) -> np.ndarray:
@@ -183,11 +199,11 @@ class Sea:
 
     def frequency_range(self) -> tuple:
         """[ω_lo, ω_hi] holding all but 0.1 % of the variance at either end [rad/s]."""
+        if self.kind == "regular":
+            raise InputError("a regular sea has no spectrum; its amplitude and omega are the wave.")
         wp = 2 * math.pi / self.tp
-        grid = np.linspace(0.3 * wp, 20 * wp, 20000)
-        c = np.cumsum(self.spectrum(grid))
-        c /= c[-1]
-        return float(grid[np.searchsorted(c, 1e-3)]), float(grid[np.searchsorted(c, 1 - 1e-3)])
+        lo, hi = _range_of_peak(float(self.gamma))  # the range scales with ω_p
+        return lo * wp, hi * wp
 
     def realize(self, *, forward_speed: float, rng: np.random.Generator | None = None, seed: int | None = None,
                 n_components: int = 200, omega_range=None, random_amplitudes: bool = False,

@@ -77,7 +77,7 @@ class RerunRecorder(Recorder):
     -----
     Writing a file, the blocks are handed to rerun when the run ends (also when it stops on an
     exception): rerun's encoder working beside a controlled run's step loop slowed it by 60 %,
-    handed the data at the end 17 % (``bench/logging.py``). Streaming to a viewer sends each
+    handed the data at the end 17 % (``bench/logging_speed.py``). Streaming to a viewer sends each
     block at once. The crash-safe log is the MCAP one.
     """
 

@@ -129,3 +129,17 @@ def test_rerun_logging_wrapper_records_each_episode(tmp_path):
         assert log.sizes["time"] == 81
         np.testing.assert_array_equal(log["reward"].values[1:], rewards[ep])
         assert np.all(np.isnan(log["reward"].values[0]))
+
+
+def test_wave_preview_observes_the_elevation_ahead():
+    """preview=(20, 30): two more observations, the realization's elevation at x = 20 and 30 m
+    at the step's time (what a bow wave sensor would give)."""
+    env = TrimTabEnv(preview=(20.0, 30.0))
+    obs, _ = env.reset(seed=5)
+    assert obs.shape == (10,) and env.observation_space.shape == (10,)
+    for _ in range(30):
+        obs, *_ = env.step(np.zeros(2, np.float32))
+    core = env.core
+    want = core.realizations[0].elevation(core.sim.time[0], np.array([20.0, 30.0]), 0.0)
+    np.testing.assert_allclose(obs[8:], want, rtol=1e-6, atol=1e-6)
+    assert np.abs(obs[8:]).max() > 0.01
