@@ -206,6 +206,9 @@ class _ModelBased(Controller):
     def __init__(self, vessel, *, rho: float = 1.0, design_tp: float = 11.0, zeta: float = 0.3,
                  disturbance=(1e5, 1e6), **kw):
         super().__init__(vessel, **kw)
+        if tuple(vessel.dofs) != ("Heave", "Pitch"):
+            raise InputError(f"the LQR and MPC are designed on the heave-pitch vessel; got dofs {vessel.dofs} (the "
+                             "lateral env): use the PID or passive tabs there.")
         self.rho = float(rho)
         a, b, c, meas, md = _plant(vessel, self.dt, self.passenger, tab_input="command", tp=design_tp, zeta=zeta)
         self.model, self.plant = md, (a, b, c, meas)

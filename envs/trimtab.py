@@ -23,13 +23,20 @@ HEADINGS_DEG = (150.0, 165.0, 180.0, 195.0, 210.0)
 G = 9.81
 
 
-def default_env_vessel(*, fn: float = 0.57, theory: str = "2.5d-linear"):
-    """The built-in 40 m vessel for the env: heave and pitch, trim tabs, excitation at
+#: the five DOFs of the lateral variant, and its course keeping period [s] (docs/validation.md §6)
+LATERAL_DOFS = ("Sway", "Heave", "Roll", "Pitch", "Yaw")
+COURSE_KEEPING = 8.0
+
+
+def default_env_vessel(*, fn: float = 0.57, theory: str = "2.5d-linear", lateral: bool = False):
+    """The built-in 40 m vessel for the env: heave and pitch (or, ``lateral``, all five DOFs with
+    the 8 s course keeping the lateral system needs), trim tabs, excitation at
     :data:`HEADINGS_DEG` (cached on disk after the first build)."""
     from seakeep.sim import default_vessel
 
+    kw = dict(dofs=LATERAL_DOFS, course_keeping=COURSE_KEEPING) if lateral else {}
     return default_vessel(forward_speed=fn * math.sqrt(G * 40.0), theory=theory,
-                          headings=tuple(math.radians(h) for h in HEADINGS_DEG))
+                          headings=tuple(math.radians(h) for h in HEADINGS_DEG), **kw)
 
 
 class RideCore:
@@ -38,17 +45,25 @@ class RideCore:
     Parameters are those of :class:`TrimTabEnv`; ``n`` the number of copies.
     """
 
-    def __init__(self, n, *, vessel=None, fn=0.57, theory="2.5d-linear", dt=0.05, hs_range=(1.5, 3.0),
+    def __init__(self, n, *, vessel=None, fn=0.57, theory="2.5d-linear", lateral=False, dt=0.05, hs_range=(1.5, 3.0),
                  tp_range=(10.0, 12.0), heading_range_deg=(165.0, 195.0), n_components=100, preview=(),
-                 passenger=(10.0, 0.0), bow=(16.0, 0.0), rate_penalty=0.01, max_pitch_deg=20.0):
+                 passenger=(10.0, 0.0), bow=(16.0, 0.0), rate_penalty=0.01, max_pitch_deg=20.0,
+                 max_roll_deg=30.0):
         from seakeep.sim.batch import BatchSimulator
         from seakeep.sim.comfort import RunningMSI, WfFilter
 
-        self.vessel = default_env_vessel(fn=fn, theory=theory) if vessel is None else vessel
+        self.vessel = default_env_vessel(fn=fn, theory=theory, lateral=lateral) if vessel is None else vessel
         v = self.vessel
-        if tuple(v.dofs) != ("Heave", "Pitch") or len(v.actuators) != 1 or v.actuators[0].n_inputs != 2:
-            raise InputError(f"TrimTab-v0 needs a heave-pitch vessel with one pair of trim tabs; got dofs {v.dofs} "
+        if not {"Heave", "Pitch"} <= set(v.dofs) or len(v.actuators) != 1 or v.actuators[0].n_inputs != 2:
+            raise InputError(f"TrimTab-v0 needs a vessel with heave, pitch and one pair of trim tabs; got dofs {v.dofs} "
                              f"and {len(v.actuators)} actuator(s).")
+        nd = len(v.dofs)
+        self._ih, self._ip = v.dofs.index("Heave"), v.dofs.index("Pitch")
+        self._ir = v.dofs.index("Roll") if "Roll" in v.dofs else None
+        self._idx = [self._ih, self._ip, nd + self._ih, nd + self._ip]  # heave, pitch and their rates in z
+        if self._ir is not None:
+            self._idx_roll = [self._ir, nd + self._ir]
+        self.max_roll = math.radians(max_roll_deg)
         for name, (lo, hi) in (("hs_range", hs_range), ("tp_range", tp_range),
                                ("heading_range_deg", heading_range_deg)):
             if not (math.isfinite(lo) and math.isfinite(hi) and lo <= hi):
@@ -71,7 +86,8 @@ class RideCore:
         self.bias = 0.5 * self.tabs.max_deflection
         self.realizations = [None] * self.n
         self.seas = [None] * self.n
-        hi = np.array([20.0, math.pi / 2, 50.0, 10.0, 200.0, 200.0] + [self.tabs.max_deflection] * 2
+        roll = [math.pi / 2, 10.0] if self._ir is not None else []
+        hi = np.array([20.0, math.pi / 2, 50.0, 10.0, 200.0, 200.0] + [self.tabs.max_deflection] * 2 + roll
                       + [50.0] * len(self.preview), np.float32)
         lo = -hi.copy()
         lo[6:8] = 0.0
@@ -121,8 +137,11 @@ class RideCore:
         self.msi.update(a_p)
         accel = -(a_w**2)
         rate_term = -self.rate_penalty * np.sum((rate / self.tabs.rate_limit) ** 2, axis=1)
-        pitch = self.sim.position[:, 1]
+        pitch = self.sim.position[:, self._ip]
         terminated = diverged | ~np.isfinite(pitch) | (np.abs(pitch) > self.max_pitch)
+        if self._ir is not None:
+            roll = self.sim.position[:, self._ir]
+            terminated |= ~np.isfinite(roll) | (np.abs(roll) > self.max_roll)
         return accel + rate_term, terminated, {"accel_term": accel, "rate_term": rate_term, "a_w": a_w,
                                                "msi": self.msi.value()}
 
@@ -131,7 +150,11 @@ class RideCore:
         d = self.sim.disc
         n = d.n
         rows_a, rows_f = d.a[n:2 * n], d.b[n:2 * n]
-        pts = np.array([[1.0, -self.bow[0]], [1.0, -self.passenger[0]]])  # heave − x pitch
+        pts = np.zeros((2, n))  # heave − x pitch + y roll at the bow and the passenger
+        for k, (x, y) in enumerate((self.bow, self.passenger)):
+            pts[k, self._ih], pts[k, self._ip] = 1.0, -x
+            if self._ir is not None:
+                pts[k, self._ir] = y
         wf = self.wf
         self._one = (pts @ rows_a, pts @ rows_f, wf._at.T.copy(), wf._b, wf._c, wf._d,
                      self.observation_space.low.astype(float), self.observation_space.high.astype(float))
@@ -172,8 +195,11 @@ class RideCore:
         r1 = (float(s.act[0, 1]) - d1) / self.dt / self.tabs.rate_limit
         accel = -a_w * a_w
         rate_term = -self.rate_penalty * (r0 * r0 + r1 * r1)
-        pitch = float(s.z[0, 1])
+        pitch = float(s.z[0, self._ip])
         terminated = diverged or not math.isfinite(pitch) or abs(pitch) > self.max_pitch
+        if self._ir is not None:
+            roll = float(s.z[0, self._ir])
+            terminated = terminated or not math.isfinite(roll) or abs(roll) > self.max_roll
         return accel + rate_term, terminated, {"accel_term": accel, "rate_term": rate_term, "a_w": a_w, "msi": msi}
 
     def observe_one(self) -> np.ndarray:
@@ -184,8 +210,11 @@ class RideCore:
         s = self.sim
         z = s.z[0]
         accs = self._acc_one if self._acc_one is not None else acc_z @ z + acc_f @ s._f_now[0]
-        vals = [float(z[0]), float(z[1]), float(z[2]), float(z[3]), float(accs[0]), float(accs[1]),
+        i = self._idx
+        vals = [float(z[i[0]]), float(z[i[1]]), float(z[i[2]]), float(z[i[3]]), float(accs[0]), float(accs[1]),
                 float(s.act[0, 0]), float(s.act[0, 1])]
+        if self._ir is not None:
+            vals += [float(z[self._idx_roll[0]]), float(z[self._idx_roll[1]])]
         if self.preview:
             rz = self.realizations[0]
             vals += list(rz.elevation(s.time[0], np.array(self.preview), 0.0)) if rz is not None else [0.0] * len(self.preview)
@@ -195,12 +224,16 @@ class RideCore:
 
     def _vertical(self, point) -> np.ndarray:
         acc = self.sim.acceleration
-        return acc[:, 0] - point[0] * acc[:, 1]
+        out = acc[:, self._ih] - point[0] * acc[:, self._ip]
+        return out + point[1] * acc[:, self._ir] if self._ir is not None else out
 
     def observe(self) -> np.ndarray:
         s = self.sim
-        cols = [s.position[:, 0], s.position[:, 1], s.velocity[:, 0], s.velocity[:, 1],
+        ih, ip = self._ih, self._ip
+        cols = [s.position[:, ih], s.position[:, ip], s.velocity[:, ih], s.velocity[:, ip],
                 self._vertical(self.bow), self._vertical(self.passenger), s.act[:, 0], s.act[:, 1]]
+        if self._ir is not None:
+            cols += [s.position[:, self._ir], s.velocity[:, self._ir]]
         if self.preview:
             x = np.array(self.preview)
             eta = np.zeros((self.n, x.size))
@@ -227,7 +260,7 @@ class TrimTabEnv(gym.Env):
 
     Observation space
     -----------------
-    ``Box(float32)``, 8 (+ len(preview)) values:
+    ``Box(float32)``, 8 (+ 2 with ``lateral``, + len(preview)) values:
 
     =====  ========================================  ==========  ==================
     index  observation                               unit        bound
@@ -239,7 +272,8 @@ class TrimTabEnv(gym.Env):
     4      vertical acceleration at the bow (16 m)   m/s²        ±200
     5      vertical acceleration at the passenger    m/s²        ±200
     6, 7   port, starboard tab deflection            rad         0 … 0.262
-    8…     wave elevation at ``preview`` x [m]       m           ±50
+    8, 9   roll, roll rate (``lateral=True`` only)    rad, rad/s  ±π/2, ±10
+    …      wave elevation at ``preview`` x [m]       m           ±50
     =====  ========================================  ==========  ==================
 
     Reward
@@ -260,7 +294,9 @@ class TrimTabEnv(gym.Env):
 
     Arguments
     ---------
-    ``fn`` (0.57), ``theory`` ("2.5d-linear" or "stf"), ``dt``, the ranges above, ``preview``
+    ``fn`` (0.57), ``theory`` ("2.5d-linear" or "stf"), ``lateral`` (all five DOFs — sway, roll
+    and yaw with the 8 s course keeping, roll observed, |roll| > 30° terminates; the tabs'
+    differential deflection acts on roll), ``dt``, the ranges above, ``preview``
     (x positions [m] of wave-elevation preview, e.g. ``(20.0, 30.0)`` ahead of the origin),
     ``passenger`` ((10, 0) m: the forward cabin), ``rate_penalty`` (0.01), ``render_mode``
     ("rgb_array": a side view of hull, waves and tabs, drawn without a GUI), ``vessel`` (a

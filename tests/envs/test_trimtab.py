@@ -143,3 +143,29 @@ def test_wave_preview_observes_the_elevation_ahead():
     want = core.realizations[0].elevation(core.sim.time[0], np.array([20.0, 30.0]), 0.0)
     np.testing.assert_allclose(obs[8:], want, rtol=1e-6, atol=1e-6)
     assert np.abs(obs[8:]).max() > 0.01
+
+
+def test_lateral_variant_observes_roll_and_the_tabs_heel_the_craft_statically():
+    """lateral=True: five DOFs with the 8 s course keeping; the checker passes, roll and roll
+    rate are observed, and in near-calm water (Hs 1 cm) the port tab down, starboard up settles
+    the craft at the static heel (C + C∞)⁻¹ F_tabs within 3 % (port up: positive roll)."""
+    from gymnasium.utils.env_checker import check_env
+
+    env = gym.make("seakeep/TrimTab-v0", lateral=True)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        check_env(env.unwrapped)
+    core = env.unwrapped.core
+    obs, _ = env.reset(seed=0, options={"hs": 0.01, "tp": 11.0, "heading": 180.0})
+    assert obs.shape == (10,)
+    for _ in range(1600):
+        obs, _, term, _, _ = env.step(np.array([1.0, -1.0], np.float32))
+        assert not term
+    v = core.vessel
+    tabs = v.actuators[0]
+    f = tabs.force(np.array([tabs.max_deflection, 0.0]), forward_speed=v.forward_speed, dofs=v.dofs,
+                   rho=float(v.hydro["rho"]))
+    static = np.linalg.solve(v.stiffness + v.radiation.stiffness_inf, f)
+    roll = static[v.dofs.index("Roll")]
+    assert roll > 0
+    assert obs[8] == pytest.approx(roll, rel=0.03)
