@@ -8,7 +8,7 @@
    gymnasium's SyncVectorEnv of 16 Pendulums;
 3. the MPC's QP solve time per step (horizon 50, DAQP through casadi).
 
-Prints a table and writes JSON (``bench/results/envs.json``). One core:
+Step rates are the best of five runs. Prints a table and writes JSON (``bench/results/envs.json``). One core:
 ``OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 python3 bench/envs.py``.
 """
 
@@ -21,16 +21,20 @@ from pathlib import Path
 import numpy as np
 
 
-def _rate(env, steps, action):
+def _rate(env, steps, action, repeats: int = 5):
+    """Steps per second, the best of ``repeats`` runs (resets on episode ends included)."""
     env.reset(seed=0)
     for _ in range(50):
         env.step(action)
-    t0 = time.perf_counter()
-    for _ in range(steps):
-        _, _, term, trunc, _ = env.step(action)
-        if term or trunc:
-            env.reset()
-    return steps / (time.perf_counter() - t0)
+    best = 0.0
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        for _ in range(steps):
+            _, _, term, trunc, _ = env.step(action)
+            if term or trunc:
+                env.reset()
+        best = max(best, steps / (time.perf_counter() - t0))
+    return best
 
 
 def main() -> int:

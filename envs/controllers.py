@@ -104,11 +104,17 @@ class Controller:
         self.reset()
 
         bow = 0.4 * self.vessel.length if self.vessel is not None else 16.0
+        dofs = tuple(self.vessel.dofs) if self.vessel is not None else ("Heave", "Pitch")
+        ih, ip = dofs.index("Heave"), dofs.index("Pitch")
+        ir = dofs.index("Roll") if "Roll" in dofs else None
 
         def control(state):
             x, v, acc = state["position"], state["velocity"], state["acceleration"]
-            obs = np.array([x[0], x[1], v[0], v[1], acc[0] - bow * acc[1], acc[0] - self.passenger[0] * acc[1],
-                            *np.concatenate(state["actuators"])], np.float32)
+            roll_acc = acc[ir] * self.passenger[1] if ir is not None else 0.0
+            extra = [x[ir], v[ir]] if ir is not None else []
+            obs = np.array([x[ih], x[ip], v[ih], v[ip], acc[ih] - bow * acc[ip],
+                            acc[ih] - self.passenger[0] * acc[ip] + roll_acc, *np.concatenate(state["actuators"]),
+                            *extra], np.float32)
             a = np.clip(np.asarray(self(obs), float), -1.0, 1.0)
             return [self.bias + a * self.bias]
 

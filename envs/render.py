@@ -17,7 +17,7 @@ def side_view(core, i: int, *, width: int = 640, height: int = 320) -> np.ndarra
     from matplotlib.figure import Figure
 
     v, s = core.vessel, core.sim
-    heave, pitch = float(s.position[i, 0]), float(s.position[i, 1])
+    heave, pitch = float(s.position[i, v.dofs.index("Heave")]), float(s.position[i, v.dofs.index("Pitch")])
     fig = Figure(figsize=(width / 80, height / 80), dpi=80)
     canvas = FigureCanvasAgg(fig)
     ax = fig.add_axes([0.06, 0.12, 0.92, 0.8])

@@ -126,11 +126,7 @@ class RideCore:
     def step(self, action):
         """Advance all copies; returns reward (N,), terminated (N,), terms dict of (N,)."""
         before = self.sim.act.copy()
-        diverged = np.zeros(self.n, bool)
-        try:
-            self.sim.step(self.command(action))
-        except ComputationError:
-            diverged[:] = True
+        diverged = self.sim.step(self.command(action), on_divergence="freeze")  # the others go on
         rate = (self.sim.act - before) / self.dt
         a_p = self._vertical(self.passenger)
         a_w = self.wf.step(a_p)
@@ -218,8 +214,8 @@ class RideCore:
         if self.preview:
             rz = self.realizations[0]
             vals += list(rz.elevation(s.time[0], np.array(self.preview), 0.0)) if rz is not None else [0.0] * len(self.preview)
-        if any(v < a or v > b for v, a, b in zip(vals, self._lo_list, self._hi_list)):
-            vals = [min(max(v, a), b) for v, a, b in zip(vals, self._lo_list, self._hi_list)]
+        if any(not (a <= v <= b) for v, a, b in zip(vals, self._lo_list, self._hi_list)):  # out of bounds or NaN
+            vals = [min(max(v, a), b) if v == v else 0.0 for v, a, b in zip(vals, self._lo_list, self._hi_list)]
         return np.array(vals, np.float32)
 
     def _vertical(self, point) -> np.ndarray:
@@ -241,8 +237,8 @@ class RideCore:
                 if rz is not None:
                     eta[i] = rz.elevation(s.time[i], x, 0.0)
             cols += list(eta.T)
-        obs = np.stack(cols, axis=1).astype(np.float32)
-        return np.clip(obs, self.observation_space.low, self.observation_space.high)
+        obs = np.nan_to_num(np.stack(cols, axis=1), nan=0.0)  # a diverged copy: bounded and finite
+        return np.clip(obs, self.observation_space.low, self.observation_space.high).astype(np.float32)
 
 
 class TrimTabEnv(gym.Env):

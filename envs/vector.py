@@ -57,7 +57,7 @@ class TrimTabVectorEnv(VectorEnv):
             seeds = [seed + i for i in range(self.num_envs)] if isinstance(seed, (int, np.integer)) else list(seed)
             if len(seeds) != self.num_envs:
                 raise InputError(f"{len(seeds)} seeds for {self.num_envs} envs.")
-            self._rngs = [seeding.np_random(int(s))[0] for s in seeds]
+            self._rngs = [seeding.np_random(None if s is None else int(s))[0] for s in seeds]
         self._reset_copies(np.arange(self.num_envs), options)
         self._autoreset[:] = False
         return self.core.observe(), self._infos(np.ones(self.num_envs, bool), first=True)
@@ -71,23 +71,24 @@ class TrimTabVectorEnv(VectorEnv):
             self._reset_copies(np.flatnonzero(resetting))
             reward[resetting] = 0.0
             terminated[resetting] = False
-        truncated = (self._steps >= self.max_episode_steps) & ~terminated & ~resetting
+        truncated = (self._steps >= self.max_episode_steps) & ~resetting  # as TimeLimit: also when terminated
         self._autoreset = terminated | truncated
         obs = self.core.observe()
-        infos = self._infos(~resetting, terms=terms)
+        infos = self._infos(~resetting, terms=terms, reset=resetting)
         return obs, reward, terminated, truncated, infos
 
-    def _infos(self, mask, *, terms=None, first=False):
+    def _infos(self, mask, *, terms=None, first=False, reset=None):
+        """Gymnasium's dict of arrays with ``_key`` masks: the step's terms for the copies that
+        stepped (``mask``); the sea and ``msi`` = 0 of the copies just reset (as the reset's info)."""
         out = {}
-        keys = ["hs", "tp", "heading", "msi"] + ([] if terms is None else ["accel_term", "rate_term", "a_w"])
-        for k in keys:
-            if k in ("hs", "tp", "heading"):
-                vals = np.array([self.core.seas[i][k] for i in range(self.num_envs)])
-            elif k == "msi" and (first or terms is None):
-                vals = np.zeros(self.num_envs)
-            else:
-                vals = np.asarray(terms[k], float)
-            out[k] = np.where(mask, vals, 0.0)
+        reset = np.zeros(self.num_envs, bool) if reset is None else reset
+        for k in ("hs", "tp", "heading"):
+            out[k] = np.array([self.core.seas[i][k] for i in range(self.num_envs)])
+            out[f"_{k}"] = np.ones(self.num_envs, bool)
+        msi = np.zeros(self.num_envs) if (first or terms is None) else np.asarray(terms["msi"], float)
+        out["msi"], out["_msi"] = np.where(reset, 0.0, msi), np.ones(self.num_envs, bool)
+        for k in ([] if terms is None else ["accel_term", "rate_term", "a_w"]):
+            out[k] = np.where(mask, np.asarray(terms[k], float), 0.0)
             out[f"_{k}"] = mask.copy()
         return out
 

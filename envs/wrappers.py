@@ -52,18 +52,21 @@ class RerunLogging(gym.Wrapper):
         self.close_episode()
         obs, info = self.env.reset(**kwargs)
         self._open()
-        self._add(None)  # the starting state (no reward yet: NaN)
+        self._last = (None, None)  # the reward (and info) that brought the craft to the present state
         return obs, info
 
     def step(self, action):
+        # row k: state k, the command applied from it, the reward that reached it (NaN at k = 0)
+        self._add(action, *self._last)
         obs, reward, terminated, truncated, info = self.env.step(action)
-        self._add(action, reward, info)
+        self._last = (reward, info)
         if terminated or truncated:
             self.close_episode()
         return obs, reward, terminated, truncated, info
 
     def close_episode(self):
         if self._log is not None:
+            self._add(None, *self._last)  # the last state: no command after it
             self._log.close()
             self._log = None
 

@@ -94,8 +94,12 @@ class BatchSimulator:
         self._f_now[idx] = self._wave(self.time[idx], idx) + self._act_force(self.act[idx])
         self._acc = None
 
-    def step(self, commands) -> None:
-        """Advance every copy one step with ``commands`` (N, m) [rad] (the actuators' inputs)."""
+    def step(self, commands, *, on_divergence: str = "raise"):
+        """Advance every copy one step with ``commands`` (N, m) [rad] (the actuators' inputs).
+
+        A copy whose state turns non-finite raises :class:`ComputationError` (``on_divergence=
+        "raise"``), or is left where it was and flagged (``"freeze"``: the others advance; the
+        return value is the (N,) mask of the copies that diverged)."""
         cmd = np.asarray(commands, float).reshape(self.n, -1)
         acts = self.vessel.actuators
         if len(acts) == 1:
@@ -110,13 +114,18 @@ class BatchSimulator:
         fw0 = self._f_now - f_act0
         t1 = self.time + self._dt
         fw1 = self._wave(t1)
-        z = self.z @ self._phit + (fw0 + f_act0) @ self._g0t + (fw1 + f_act0) @ self._g1t
-        if not np.all(np.isfinite(z)):
-            bad = int(np.flatnonzero(~np.all(np.isfinite(z), axis=1))[0])
-            raise ComputationError(f"copy {bad} of the batch diverged at t = {t1[bad]:.4g} s (non-finite state).")
+        with np.errstate(invalid="ignore", over="ignore"):  # a diverging copy is caught just below
+            z = self.z @ self._phit + (fw0 + f_act0) @ self._g0t + (fw1 + f_act0) @ self._g1t
+        bad = ~np.all(np.isfinite(z), axis=1)
+        if bad.any():
+            if on_divergence == "raise":
+                i = int(np.flatnonzero(bad)[0])
+                raise ComputationError(f"copy {i} of the batch diverged at t = {t1[i]:.4g} s (non-finite state).")
+            z[bad], t1[bad], new[bad], fw1[bad] = self.z[bad], self.time[bad], self.act[bad], fw0[bad]
         self.z, self.time, self.act = z, t1, new
         self._f_now = fw1 + self._act_force(self.act)
         self._acc = None
+        return bad
 
     def step_one(self, command) -> None:
         """:meth:`step` for a batch of one with one linear actuator (a single env's step): the
@@ -167,7 +176,8 @@ class BatchSimulator:
     def acceleration(self):
         if self._acc is None:  # once a step
             d = self.disc
-            self._acc = self.z @ d.a[d.n:2 * d.n].T + self._f_now @ d.b[d.n:2 * d.n].T
+            with np.errstate(invalid="ignore", over="ignore"):  # NaN for a copy that diverged, no warning
+                self._acc = self.z @ d.a[d.n:2 * d.n].T + self._f_now @ d.b[d.n:2 * d.n].T
         return self._acc
 
     @property

@@ -94,7 +94,7 @@ def read_log(path) -> xr.Dataset:
                                                 json.loads(meta["seakeep.summary"][name])], float))
     expected = attrs.get("n_samples")
     if not complete or "seakeep.summary" not in meta:
-        total = f" of {expected}" if expected else ""
+        total = f" of {expected}" if expected and expected > 0 else ""
         warnings.warn(f"{path}: the log is incomplete (cut short or damaged); recovered {n}{total} samples "
                       f"({t[-1] if n else 0.0:.6g} s of simulated time) from its complete chunks.", SeakeepWarning,
                       stacklevel=2)
@@ -171,7 +171,12 @@ def resimulate(path, *, vessel=None) -> tuple:
     logged = read_log(path)
     v, sea, config = rebuild(path) if vessel is None else (vessel, *rebuild_sea(path))
     a = logged.attrs
+    if sea is not None and int(a.get("seed", -1)) < 0:
+        raise LogFileError(f"{path}: the run's waves were drawn without a seed (an env episode, or simulate(rng=...)); "
+                           "they cannot be drawn again, so the run cannot be resimulated.")
     dt = float(a["dt"])
+    duration = config.get("duration")
+    duration = float(duration) if duration is not None else (logged.sizes["time"] - 1) * dt
     cmd = logged["command"].values
     sizes = [act.n_inputs for act in v.actuators]
     splits = np.cumsum(sizes)[:-1]
@@ -180,7 +185,7 @@ def resimulate(path, *, vessel=None) -> tuple:
         k = int(round(state["time"] / dt))
         return np.split(cmd[min(k, cmd.shape[0] - 1)], splits)
 
-    again = simulate(v, sea, duration=float(config["duration"]), dt=dt, seed=None if a["seed"] < 0 else int(a["seed"]),
+    again = simulate(v, sea, duration=duration, dt=dt, seed=None if a["seed"] < 0 else int(a["seed"]),
                      n_components=int(a.get("n_components", 200)), controller=replayed if a.get("controlled") else None,
                      points={str(p): (float(x), float(y)) for p, x, y in
                              zip(logged["point"].values, logged["point_x"].values, logged["point_y"].values)},
@@ -209,7 +214,7 @@ def to_rerun(path, rrd=None, *, spawn: bool = False) -> None:
     wave_field = None
     try:
         vessel, sea, config = rebuild(path)
-        if sea is not None:
+        if sea is not None and int(ds.attrs.get("seed", -1)) >= 0:  # waves drawn without a seed: not redrawn
             from seakeep.sim.simulate import _realize
 
             a = ds.attrs
@@ -220,7 +225,8 @@ def to_rerun(path, rrd=None, *, spawn: bool = False) -> None:
                        points={str(p): (float(x), float(y)) for p, x, y in
                                zip(ds["point"].values, ds["point_x"].values, ds["point_y"].values)},
                        dt=float(ds.attrs["dt"]), attrs=dict(ds.attrs), config=meta["config"], mesh=mesh,
-                       wave_field=wave_field)
+                       wave_field=wave_field,
+                       reward_terms=tuple(ds["reward_term"].values.tolist()) if "reward" in ds else ())
     rec = RerunRecorder(rrd, spawn=spawn)
     try:
         rec.start(header)
@@ -228,6 +234,8 @@ def to_rerun(path, rrd=None, *, spawn: bool = False) -> None:
         for k0 in range(0, t.size, 2000):
             block = {"time": t[k0:k0 + 2000]}
             block.update({c: ds[c].values[k0:k0 + 2000] for c in CHANNELS})
+            if "reward" in ds:
+                block["reward"] = ds["reward"].values[k0:k0 + 2000]
             rec.write(block)
         if "msi" in ds:
             rec.finish({"msi": ds["msi"].values, "msdv": ds["msdv"].values})

@@ -421,9 +421,13 @@ class _Log:
                            mesh=vessel.hull.mesh() if vessel.hull is not None else None,
                            wave_field=None if realization is None else realization.surface,
                            reward_terms=tuple(reward_terms))
-        for r in self.recorders:
-            r.start(header)
-            self._started.append(r)
+        try:
+            for r in self.recorders:
+                self._started.append(r)  # closed even if its own start fails half-way
+                r.start(header)
+        except BaseException:
+            self.close()
+            raise
 
     def columns(self, t, pos, vel, acc, force, act, cmd, k0, k1, reward=None):
         """Hand samples k0 … k1 − 1 to the sinks; fills ``self.eta`` there (the run's elevation,
@@ -449,8 +453,16 @@ class _Log:
             r.finish(summary)
 
     def close(self):
+        """Close every sink, each on its own (one failing does not leave the others open)."""
+        first = None
         for r in self._started:
-            r.close()
+            try:
+                r.close()
+            except Exception as err:  # noqa: BLE001 — re-raised below, after the others are closed
+                first = first or err
+        self._started = []
+        if first is not None:
+            raise first
 
 
 def _batch(vessel, realizations, duration, dt, memory):

@@ -67,7 +67,10 @@ class McapFile:
     def __init__(self, path, *, library: str, chunk_size: int = 1 << 20, level: int = 1):
         import zstandard
 
-        self._f = open(path, "wb")
+        from pathlib import Path
+
+        self._path = Path(path).resolve()  # the summary CRC reads the file back: not relative to a later cwd
+        self._f = open(self._path, "wb")
         self._zstd = zstandard.ZstdCompressor(level=level)
         self._chunk_size = int(chunk_size)
         self._pos = 0
@@ -218,7 +221,7 @@ class McapFile:
             footer_head = struct.pack("<BQQQ", _OP["footer"], 20, summary_start, offset_start)
             # the summary CRC covers the summary section and the footer up to its own field
             self._f.flush()
-            with open(self._f.name, "rb") as r:
+            with open(self._path, "rb") as r:
                 r.seek(summary_start)
                 crc = zlib.crc32(r.read() + footer_head)
             self._write(footer_head + struct.pack("<I", crc) + MAGIC)

@@ -96,7 +96,10 @@ class RerunRecorder(Recorder):
         import rerun as rr
 
         self._header = header
-        rec = rr.RecordingStream("seakeep", recording_id=f"seakeep-{header.attrs.get('seed', -1)}-{id(self)}")
+        import uuid
+
+        self._held, self._next_wave = [], 0.0
+        rec = rr.RecordingStream("seakeep", recording_id=f"seakeep-{uuid.uuid4()}")
         bp = blueprint(header)
         if self.path is not None:
             rec.save(str(self.path), default_blueprint=bp)
@@ -202,6 +205,8 @@ class RerunRecorder(Recorder):
 
     def close(self) -> None:
         if self._rec is not None:
-            self._release()  # a run that stopped early keeps what it computed
-            self._rec.disconnect()  # flushes and writes the footer
-            self._rec = None
+            try:
+                self._release()  # a run that stopped early keeps what it computed
+            finally:
+                self._rec.disconnect()  # flushes and writes the footer
+                self._rec = None

@@ -103,6 +103,26 @@ def test_vector_env_is_the_single_envs_step_for_step_with_autoreset():
     assert resets == 2 * n
 
 
+def test_vector_env_one_diverging_copy_ends_alone_and_reset_infos_carry_the_new_sea():
+    """A copy whose state is made non-finite terminates alone (the others step on, their state
+    and time advance); at its autoreset step the infos hold its new sea and msi 0, as the
+    reset's info would."""
+    venv = TrimTabVectorEnv(3, max_episode_steps=1000)
+    venv.reset(seed=7)
+    for _ in range(5):
+        venv.step(np.zeros((3, 2), np.float32))
+    t_before = venv.core.sim.time.copy()
+    venv.core.sim.z[1, :] = np.inf
+    obs, _, term, trunc, _ = venv.step(np.zeros((3, 2), np.float32))
+    assert term.tolist() == [False, True, False] and not trunc.any()
+    assert obs in venv.observation_space  # the diverged copy's last observation is bounded and finite
+    assert np.all(venv.core.sim.time[[0, 2]] > t_before[[0, 2]])
+    obs, rew, term, trunc, info = venv.step(np.zeros((3, 2), np.float32))  # copy 1 resets now
+    assert rew[1] == 0.0 and not term[1] and np.all(np.isfinite(obs))
+    assert info["_hs"][1] and info["hs"][1] == venv.core.seas[1]["hs"] and info["msi"][1] == 0.0
+    assert not info["_accel_term"][1] and info["_accel_term"][0]
+
+
 def test_rerun_logging_wrapper_records_each_episode(tmp_path):
     """RerunLogging: one .rrd (and .mcap) per episode with every step — the starting state and
     the 80 steps — and the reward terms the env returned, read back from the MCAP exactly."""
@@ -124,11 +144,16 @@ def test_rerun_logging_wrapper_records_each_episode(tmp_path):
     env.close()
     assert sorted(p.name for p in tmp_path.iterdir()) == ["episode_0000.mcap", "episode_0000.rrd",
                                                           "episode_0001.mcap", "episode_0001.rrd"]
+    bias = math.radians(7.5)
     for ep in range(2):
         log = read_log(tmp_path / f"episode_{ep:04d}.mcap")
         assert log.sizes["time"] == 81
         np.testing.assert_array_equal(log["reward"].values[1:], rewards[ep])
         assert np.all(np.isnan(log["reward"].values[0]))
+        # the command on the row of the state it was applied from; none after the last state
+        np.testing.assert_allclose(log["command"].values[:-1], np.tile(bias + bias * np.array([0.3, -0.2]), (80, 1)),
+                                   rtol=1e-6)
+        assert np.all(log["command"].values[-1] == 0.0)
 
 
 def test_wave_preview_observes_the_elevation_ahead():
