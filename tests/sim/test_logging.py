@@ -315,3 +315,49 @@ def test_a_run_stopped_by_an_exception_leaves_finished_files(tmp_path):
     out = subprocess.run([shutil.which("rerun"), "rrd", "verify", str(tmp_path / "stop.rrd")], capture_output=True,
                          text=True, env={**os.environ, "CI": "true"}, timeout=120)
     assert out.returncode == 0, out.stderr
+
+
+def test_a_sink_failing_to_start_or_close_leaves_the_others_finished(tmp_path):
+    """A recorder whose start raises: the MCAP sink started before it is closed (its file has its
+    summary); a recorder whose close raises: the MCAP sink after it is still closed."""
+    from mcap.reader import make_reader
+
+    from seakeep.sim.recorders import Recorder
+
+    class BadStart(Recorder):
+        def start(self, header):
+            raise RuntimeError("no start")
+
+    class BadClose(Recorder):
+        def close(self):
+            raise RuntimeError("no close")
+
+    v = default_vessel(forward_speed=U)
+    for bad, path in ((BadStart(), tmp_path / "a.mcap"), (BadClose(), tmp_path / "b.mcap")):
+        recs = [McapRecorder(path), bad] if isinstance(bad, BadStart) else [bad, McapRecorder(path)]
+        with pytest.raises(RuntimeError):
+            simulate(v, None, duration=2.0, dt=0.05, recorders=recs)
+        with open(path, "rb") as f:
+            assert make_reader(f).get_summary() is not None
+
+
+def test_an_env_episode_log_converts_to_rerun_but_is_not_resimulated(tmp_path):
+    """An env episode (waves drawn from the env's generator, no seed): replay converts it to
+    rerun, reward plots included, and --resimulate says why it cannot rebuild the waves."""
+    import os
+
+    from seakeep.envs import TrimTabEnv
+    from seakeep.envs.wrappers import RerunLogging
+    from seakeep.errors import LogFileError
+    from seakeep.sim.replay import resimulate, to_rerun
+
+    os.environ.setdefault("CI", "true")
+    env = RerunLogging(TrimTabEnv(), tmp_path, mcap=True)
+    env.reset(seed=3)
+    for _ in range(40):
+        env.step(np.zeros(2, np.float32))
+    env.close()
+    to_rerun(tmp_path / "episode_0000.mcap", tmp_path / "again.rrd")
+    assert _rrd_rows(tmp_path / "again.rrd", "Scalars:scalars")["/reward/reward"] == 41
+    with pytest.raises(LogFileError, match="without a seed"):
+        resimulate(tmp_path / "episode_0000.mcap")
