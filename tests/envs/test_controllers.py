@@ -11,14 +11,6 @@ from seakeep.envs.controllers import LQR, MPC, Passive, PitchRatePID, linear_mod
 from seakeep.sim.batch import BatchSimulator
 
 
-@pytest.fixture(scope="module", autouse=True)
-def _cache(tmp_path_factory):
-    mp = pytest.MonkeyPatch()
-    mp.setenv("SEAKEEP_CACHE", str(tmp_path_factory.mktemp("seakeep-cache")))
-    yield
-    mp.undo()
-
-
 @pytest.fixture(scope="module")
 def env():
     return TrimTabEnv()

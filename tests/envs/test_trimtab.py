@@ -12,14 +12,6 @@ import seakeep.envs  # noqa: F401  (registers the env)
 from seakeep.envs import TrimTabEnv, TrimTabVectorEnv
 
 
-@pytest.fixture(scope="module", autouse=True)
-def _cache(tmp_path_factory):
-    mp = pytest.MonkeyPatch()
-    mp.setenv("SEAKEEP_CACHE", str(tmp_path_factory.mktemp("seakeep-cache")))
-    yield
-    mp.undo()
-
-
 def test_gymnasium_env_checker_passes_without_warnings():
     from gymnasium.utils.env_checker import check_env
 

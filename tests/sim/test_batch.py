@@ -12,14 +12,6 @@ from seakeep.sim.simulate import _realize
 U = 0.57 * math.sqrt(9.81 * 40.0)
 
 
-@pytest.fixture(scope="module", autouse=True)
-def _cache(tmp_path_factory):
-    mp = pytest.MonkeyPatch()
-    mp.setenv("SEAKEEP_CACHE", str(tmp_path_factory.mktemp("seakeep-cache")))
-    yield
-    mp.undo()
-
-
 def test_batch_steps_are_single_steps():
     """Three copies in three seas with different tab commands, one reset mid-way: positions,
     velocities, accelerations, forces and tab states equal Simulator's to 1e-12 of their scale."""

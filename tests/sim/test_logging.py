@@ -18,14 +18,6 @@ U = 0.57 * math.sqrt(9.81 * 40.0)
 SAMPLED = ("/motions", "/waves", "/actuators", "/controller", "/comfort", "/vessel/pose")  # a message per sample each
 
 
-@pytest.fixture(scope="module", autouse=True)
-def _cache(tmp_path_factory):
-    mp = pytest.MonkeyPatch()
-    mp.setenv("SEAKEEP_CACHE", str(tmp_path_factory.mktemp("seakeep-cache")))
-    yield
-    mp.undo()
-
-
 @pytest.fixture(scope="module")
 def logged(tmp_path_factory):
     path = tmp_path_factory.mktemp("log") / "run.mcap"

@@ -21,14 +21,6 @@ U = 0.57 * math.sqrt(G * L)
 ND = math.sqrt(L / G)
 
 
-@pytest.fixture(scope="module", autouse=True)
-def _cache(tmp_path_factory):
-    mp = pytest.MonkeyPatch()
-    mp.setenv("SEAKEEP_CACHE", str(tmp_path_factory.mktemp("seakeep-cache")))
-    yield
-    mp.undo()
-
-
 @pytest.fixture(scope="module")
 def vessels():
     return {t: default_vessel(forward_speed=U, theory=t) for t in ("2.5d-linear", "stf")}
