@@ -86,38 +86,49 @@ class CrossSection:
     body_length: np.ndarray
     normal_y: np.ndarray
     normal_z: np.ndarray
-    fs_y: np.ndarray  # free-surface panel midpoints (z = 0), increasing from the waterline point
+    fs_y: np.ndarray  # free-surface panel midpoints, increasing from the waterline point
     fs_length: np.ndarray
     b: float
     sign: float
     _lu: tuple
     _s_known_body: np.ndarray  # (M, Nb): ∫ln r over body panels (for the Neumann data)
     _d_known_fs: np.ndarray  # (M, Nf): ∫∂ln r/∂N over free-surface panels (for φ on the surface)
+    fs_z: np.ndarray | None = None  # free-surface panel midpoints' z (None: the surface is z = 0)
+    fs_normal_y: np.ndarray | None = None  # unit normals of the surface panels, into the fluid
+    fs_normal_z: np.ndarray | None = None
+    _panels: tuple | None = None  # (ay, az, ey, ez) of all panels, body then surface
 
     @classmethod
-    def build(cls, nodes_y, nodes_z, fs_nodes_y, *, symmetric: bool):
-        """Panels from body nodes (keel → waterline point, on z = 0) and free-surface nodes
-        (from the waterline point outwards to y = b), and the factorised matrix.
+    def build(cls, nodes_y, nodes_z, fs_nodes_y, *, symmetric: bool, fs_nodes_z=None):
+        """Panels from body nodes (keel → waterline point) and free-surface nodes (from the
+        waterline point outwards to y = b), and the factorised matrix.
 
         Parameters
         ----------
         nodes_y, nodes_z
-            Body contour nodes [m], port half, first on the centreline, last on z = 0.
+            Body contour nodes [m], port half, first on the centreline, last at the waterline
+            point (on z = 0, or on the steady surface ζs when ``fs_nodes_z`` is given).
         fs_nodes_y
             Free-surface nodes [m], increasing, first equal to the waterline point's y.
         symmetric
             True for symmetric problems (steady, heave, pitch), False for antisymmetric ones.
+        fs_nodes_z
+            z of the free-surface nodes [m] (the nonlinear steady surface z = ζs(y)); default 0.
+            The first is the waterline point's z; beyond the last, the far field is on z = 0.
         """
         by, bz = np.asarray(nodes_y, float), np.asarray(nodes_z, float)
         fy = np.asarray(fs_nodes_y, float)
+        fz = np.zeros_like(fy) if fs_nodes_z is None else np.asarray(fs_nodes_z, float)
+        if fz.shape != fy.shape:
+            raise InputError(f"fs_nodes_z must match fs_nodes_y in shape; got {fz.shape} and {fy.shape}.")
         sign = 1.0 if symmetric else -1.0
         # all panels: body A->B along the contour (normal into the fluid is right of A->B), then
         # free surface from the body outwards; on z = 0 the fluid is below: normal (0, -1) = right
         # of the direction +y
         ay = np.concatenate([by[:-1], fy[:-1]])
-        az = np.concatenate([bz[:-1], np.zeros(fy.size - 1)])
+        az = np.concatenate([bz[:-1], fz[:-1]])
         ey = np.concatenate([by[1:], fy[1:]])
-        ez = np.concatenate([bz[1:], np.zeros(fy.size - 1)])
+        ez = np.concatenate([bz[1:], fz[1:]])
         nb, nf = by.size - 1, fy.size - 1
         m = nb + nf
         my, mz = 0.5 * (ay + ey), 0.5 * (az + ez)
@@ -145,16 +156,18 @@ class CrossSection:
         mat[m, m - 1] = 1.0
         mat[m, m] = 1.0 / my[m - 1] ** p
         lu = sla.lu_factor(mat)
-        nyv = (ez[:nb] - az[:nb]) / ln[:nb]
-        nzv = -(ey[:nb] - ay[:nb]) / ln[:nb]
+        nyv = (ez - az) / ln
+        nzv = -(ey - ay) / ln
         return cls(
-            body_y=my[:nb], body_z=mz[:nb], body_length=ln[:nb], normal_y=nyv, normal_z=nzv,
+            body_y=my[:nb], body_z=mz[:nb], body_length=ln[:nb], normal_y=nyv[:nb], normal_z=nzv[:nb],
             fs_y=my[nb:], fs_length=ln[nb:], b=b, sign=sign, _lu=lu,
             _s_known_body=s[:, :nb], _d_known_fs=d[:, nb:] + np.pi * np.eye(m)[:, nb:],
+            fs_z=None if fs_nodes_z is None else mz[nb:], fs_normal_y=nyv[nb:], fs_normal_z=nzv[nb:],
+            _panels=(ay, az, ey, ez),
         )
 
-    def solve(self, body_flux, fs_potential):
-        """Body potential and free-surface ∂φ/∂z for given body flux ∂φ/∂N and surface potential.
+    def solve(self, body_flux, fs_potential, extra=None, *, dipole=False):
+        """Body potential and free-surface ∂φ/∂n for given body flux ∂φ/∂N and surface potential.
 
         Parameters
         ----------
@@ -162,17 +175,60 @@ class CrossSection:
             (Nb, K) ∂φ/∂N on the body panels (N into the fluid), K right-hand sides.
         fs_potential
             (Nf, K) φ on the free-surface panels.
+        extra
+            Optional (Nb + Nf, K) known terms added to the identity's right-hand side at the
+            collocation points (the control-surface integral of eq. 2.18).
+        dipole
+            Also return the far-field dipole strength A (K,).
 
         Returns
         -------
-        body_potential, fs_dphidz : numpy.ndarray
-            (Nb, K) φ on the body and (Nf, K) ∂φ/∂z on the free surface.
+        body_potential, fs_dphidn : numpy.ndarray
+            (Nb, K) φ on the body and (Nf, K) ∂φ/∂n on the free surface along its upward normal
+            (out of the fluid: ∂φ/∂z where the surface is z = 0); with ``dipole``, A as well.
         """
         nb = self.body_y.size
         rhs = self._s_known_body @ body_flux - self._d_known_fs @ fs_potential
+        if extra is not None:
+            rhs = rhs + extra
         rhs = np.concatenate([rhs, np.zeros((1,) + rhs.shape[1:], dtype=rhs.dtype)], axis=0)
         x = sla.lu_solve(self._lu, rhs)
+        if dipole:
+            return x[:nb], -x[nb:-1], x[-1]
         return x[:nb], -x[nb:-1]
+
+    def influence(self, py, pz):
+        """Panel integrals at field points (F,) in the fluid: S = ∫ln r ds and D = ∫∂ln r/∂N ds
+        over every panel and its mirror image (with the problem's symmetry sign), shapes (F, P),
+        and the far surface's E(P) = ∫_b^∞ ln r / y^p dy (mirrored), shape (F,). A potential with
+        body values φ_B, surface values φ_F, fluxes q and dipole A is, at a field point,
+        φ = −(D·φ − S·q + A E) / 2π (Green's identity with ln r, N into the fluid).
+
+        Gradients (F, P, 2) and (F, 2) are returned as well: ``(S, D, E, dS, dD, dE)``.
+        """
+        ay, az, ey, ez = self._panels
+        px = np.asarray(py, float)[:, None]
+        qz = np.asarray(pz, float)[:, None]
+        v1, gy1, gz1, t1 = ln_integral(px, qz, ay[None], az[None], ey[None], ez[None])
+        v2, gy2, gz2, t2 = ln_integral(px, qz, -ey[None], ez[None], -ay[None], az[None])
+        a1 = angle_gradient(px, qz, ay[None], az[None], ey[None], ez[None])
+        a2 = angle_gradient(px, qz, -ey[None], ez[None], -ay[None], az[None])
+        sg = self.sign
+        s = v1 + sg * v2
+        d = -(t1 + sg * t2)
+        ds = np.stack([gy1 + sg * gy2, gz1 + sg * gz2], axis=-1)
+        dd = -np.stack([a1[0] + sg * a2[0], a1[1] + sg * a2[1]], axis=-1)
+        p = 2 if sg > 0 else 3
+        yy, zz = px[:, 0], qz[:, 0]
+
+        def far(a, c):
+            return far_field_flux_integral(a, c, self.b, p) + sg * far_field_flux_integral(-a, c, self.b, p)
+
+        e = far(yy, zz)
+        h = 1e-6 * max(self.b, 1e-9)
+        de = np.stack([(far(yy + h, zz) - far(yy - h, zz)) / (2 * h), (far(yy, zz + h) - far(yy, zz - h)) / (2 * h)],
+                      axis=-1)
+        return s, d, e, ds, dd, de
 
 
 @dataclass(frozen=True)
