@@ -36,7 +36,7 @@ import math
 import numpy as np
 
 from seakeep.errors import InputError
-from seakeep.hydro.panels import ln_integral
+from seakeep.hydro.cross2d import _ln_panel
 
 __all__ = ["control_surface", "control_surface_term", "particular_solutions"]
 
@@ -97,11 +97,9 @@ def control_surface_term(py, pz, sc_y, sc_z, phi_p, dphi_p, *, sign: float):
     """
     ay, az, ey, ez = sc_y[:-1], sc_z[:-1], sc_y[1:], sc_z[1:]
     px, qz = np.asarray(py, float)[:, None], np.asarray(pz, float)[:, None]
-    v1, _, _, t1 = ln_integral(px, qz, ay[None], az[None], ey[None], ez[None])
-    v2, _, _, t2 = ln_integral(px, qz, -ey[None], ez[None], -ay[None], az[None])
-    s = v1 + sign * v2
-    d = -(t1 + sign * t2)
-    return d @ phi_p - s @ dphi_p
+    s1, d1 = _ln_panel(px, qz, ay[None], az[None], ey[None], ez[None])
+    s2, d2 = _ln_panel(px, qz, -ey[None], ez[None], -ay[None], az[None])  # the mirror image, normals kept
+    return (d1 + sign * d2) @ phi_p - (s1 + sign * s2) @ dphi_p
 
 
 def particular_solutions(grad, hess, y, z, x: float, normal=None):
