@@ -65,15 +65,14 @@ _EULER = 0.5772156649015329
 KB_VERIFIED = 16.0
 
 
-def resample_contour(y, z, n: int, *, corner_deg: float = 20.0, carry=None):
+def resample_contour(y, z, n: int, *, corner_deg: float = 20.0):
     """Panel nodes (n + 1) along a half-section contour from keel to waterline.
 
     The contour is split at its corners (vertices turning by more than ``corner_deg``: chines,
     the bilge of a box), the panels are shared among the pieces in proportion to their length
     (at least two each), and within each piece the nodes are cosine-spaced, so they cluster at
     the keel, the waterline and every corner, where the flow varies fastest (and, at a corner,
-    is singular). Corners are kept exactly. ``carry``, an array of the contour's length (a
-    parameter along it), is resampled alongside and returned third.
+    is singular). Corners are kept exactly.
     """
     y = np.asarray(y, dtype=float)
     z = np.asarray(z, dtype=float)
@@ -81,9 +80,6 @@ def resample_contour(y, z, n: int, *, corner_deg: float = 20.0, carry=None):
     keep = seg > 0
     y = np.append(y[:-1][keep], y[-1])
     z = np.append(z[:-1][keep], z[-1])
-    if carry is not None:
-        carry = np.asarray(carry, dtype=float)
-        carry = np.append(carry[:-1][keep], carry[-1])
     s = np.concatenate([[0.0], np.cumsum(np.hypot(np.diff(y), np.diff(z)))])
     corners = [0]
     if len(y) > 2:
@@ -105,8 +101,6 @@ def resample_contour(y, z, n: int, *, corner_deg: float = 20.0, carry=None):
     for (a, b), m in zip(zip(s[corners][:-1], s[corners][1:]), share):
         t.append(a + 0.5 * (b - a) * (1 - np.cos(np.pi * np.arange(1, m + 1) / m)))
     t = np.concatenate(t)
-    if carry is not None:
-        return np.interp(t, s, y), np.interp(t, s, z), np.interp(t, s, carry)
     return np.interp(t, s, y), np.interp(t, s, z)
 
 
