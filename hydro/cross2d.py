@@ -205,6 +205,12 @@ class CrossSection:
         φ = −(D·φ − S·q + A E) / 2π (Green's identity with ln r, N into the fluid).
 
         Gradients (F, P, 2) and (F, 2) are returned as well: ``(S, D, E, dS, dD, dE)``.
+
+        The field is that of constant-strength panels, exact for the discrete solution: within
+        about a panel length of the boundary it departs from the true one, since every node
+        where neighbouring strengths differ is a singular point of the velocity. This matters
+        most at the waterline point, where the source strength jumps from the hull's flux to
+        the surface's.
         """
         ay, az, ey, ez = self._panels
         px = np.asarray(py, float)[:, None]
