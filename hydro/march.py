@@ -47,14 +47,27 @@ import numpy as np
 from seakeep.errors import InputError, ValidityWarning
 from seakeep.hydro.cross2d import CrossSection, ThinSection
 from seakeep.hydro.hull import Hull
+from seakeep.hydro.moving_body import ContourMotion, potential_rate
 from seakeep.hydro.section2d import resample_contour
 from seakeep.hydro.strip import DOFS, _row_weights, assemble
 
 __all__ = ["MarchSettings", "RadiationMarch", "march_radiation", "radiation_coefficients", "SteadyFlow",
-           "solve_steady", "TAU_MIN"]
+           "solve_steady", "TAU_MIN", "FN_MIN", "froude_validity"]
 
 #: The theory has no upstream influence: it needs τ = ωU/g > 1/4.
 TAU_MIN = 0.25
+#: The theory neglects the transverse waves: the seed (§3) finds its steady flow in good agreement
+#: with Michell's integral "at high Froude number (greater than ca. 0.5)" and in large
+#: disagreement below; Fn = U/√(gL) below this is flagged.
+FN_MIN = 0.5
+#: Grading of the steady march's first free-surface panels towards the waterline point (a fraction
+#: of the nominal first panel B/(2 n_body); 1 = none). Tried and measured (docs/validation.md §4):
+#: a quarter brings the V-prisms' sectional force within 0.6 % of the self-similar solution up to
+#: the bow (1–4 % near the bow without), but with the receding stern's surface values
+#: extrapolated over several small panels a step the march diverges at 48–96 body panels (the
+#: default vessel at zero trim: ζ_max from 0.39 T to 1.1 T and 8.4 T). Off until the surface is
+#: a grid the hull cuts through.
+STEADY_CORNER_GRADING = 1.0
 
 
 @dataclass(frozen=True)
@@ -87,7 +100,7 @@ class MarchSettings:
     dx: float | None = None
 
 
-def _station_nodes(hull: Hull, n_body: int, wet=None):
+def _station_nodes(hull: Hull, n_body: int, wet=None, corner_deg: float = 20.0):
     """Wetted contours resampled to n_body + 1 nodes per station; x and the breadth flags."""
     wet = hull.calm if wet is None else wet
     x = wet.x
@@ -96,12 +109,12 @@ def _station_nodes(hull: Hull, n_body: int, wet=None):
     ok = np.zeros(x.size, dtype=bool)
     for i, s in enumerate(wet.sections):
         if s.y.size >= 2 and s.half_breadth > 1e-9 * max(s.draft, 1e-12):
-            ys[i], zs[i] = resample_contour(s.y, s.z - s.waterline_z, n_body)
+            ys[i], zs[i] = resample_contour(s.y, s.z - s.waterline_z, n_body, corner_deg=corner_deg)
             ok[i] = True
     return x, ys, zs, ok
 
 
-def _march_geometry(hull: Hull, n_body: int, wet=None, end_fraction: float = 0.02):
+def _march_geometry(hull: Hull, n_body: int, wet=None, end_fraction: float = 0.02, corner_deg: float = 20.0):
     """Contour nodes along x as PCHIP interpolators, and the marching span (x_start > x_end).
 
     Stations with breadth take part, and so do closed ends — a stem or a closed stern, stations
@@ -114,7 +127,7 @@ def _march_geometry(hull: Hull, n_body: int, wet=None, end_fraction: float = 0.0
     from scipy.interpolate import PchipInterpolator
 
     wet = hull.calm if wet is None else wet
-    x_st, ys, zs, ok = _station_nodes(hull, n_body, wet=wet)
+    x_st, ys, zs, ok = _station_nodes(hull, n_body, wet=wet, corner_deg=corner_deg)
     idx = list(np.flatnonzero(ok))
     if len(idx) < 2:
         raise InputError("the 2.5D theory needs at least two stations with breadth; a hull of zero thickness "
@@ -161,7 +174,7 @@ def _thin_geometry(hull: Hull, wet=None):
     return PchipInterpolator(x[idx], draft), float(x[idx[-1]]), float(x[idx[0]]), float(draft.max())
 
 
-def _surface_and_steps(settings, *, beam, y_ref, z_ref, g, u, length, slope, width, hmax, dx_limits):
+def _surface_and_steps(settings, *, beam, y_ref, z_ref, g, u, length, slope, width, hmax, dx_limits, corner=1.0):
     """Free-surface offsets (from the waterline point) and marching stations, shared by the
     radiation and the steady marches. ``width``, ``hmax`` are the defaults unless ``settings``
     overrides them; ``dx_limits`` are the march's own step limits besides the Verlet stability
@@ -170,14 +183,19 @@ def _surface_and_steps(settings, *, beam, y_ref, z_ref, g, u, length, slope, wid
     seg = np.hypot(np.diff(y_ref), np.diff(z_ref))
     h0 = settings.fs_panel_min or max(float(seg[-1]), beam / (2 * settings.n_body))
     offs = _fs_offsets(settings.fs_width or width, h0, settings.fs_panel_max or max(h0, hmax), settings.fs_growth,
-                       g, t_max)
-    dx = settings.dx or min(*dx_limits, u * math.sqrt(offs[1] / (math.pi * g)), 0.5 * offs[1] / max(slope, 1e-12))
+                       g, t_max, corner)
+    # the waterline may move by half the first ungraded panel a step (the graded ones next to it
+    # are interpolated between, as the hull widens, or extrapolated over, as it narrows)
+    dx = settings.dx or min(*dx_limits, u * math.sqrt(offs[1] / (math.pi * g)), 0.5 * h0 / max(slope, 1e-12))
     nsteps = max(2, int(math.ceil(length / dx)))
     return offs, 0.5 * (offs[:-1] + offs[1:]), nsteps
 
 
-def _fs_offsets(width, h0, hmax, growth, g, t_max):
+def _fs_offsets(width, h0, hmax, growth, g, t_max, corner=1.0):
     """Free-surface nodes, as offsets from the waterline point, out to ``width``.
+
+    With ``corner`` < 1 the first panels are graded towards the waterline point, from
+    ``corner`` × h0 up to h0 by a ratio of 1.25 (the flow is singular there).
 
     Sizes grow geometrically from h0 up to hmax (a twelfth of the shortest wave) — and, far out,
     beyond that: by the end of the march only waves whose group velocity g/(2ω) carried them that
@@ -185,6 +203,10 @@ def _fs_offsets(width, h0, hmax, growth, g, t_max):
     the largest panel allowed there.
     """
     d = [0.0]
+    h = h0 * corner
+    while h < h0:
+        d.append(d[-1] + h)
+        h *= 1.25
     h = h0
     while d[-1] < width:
         d.append(d[-1] + h)
@@ -195,18 +217,51 @@ def _fs_offsets(width, h0, hmax, growth, g, t_max):
     return d * (width / d[-1])
 
 
-def _shift(fs_mid, db, ndim):
+def _shift(fs_mid, db, ndim, span=0.0):
     """Carry free-surface values from one waterline position to the next (the waterline moves
-    out by db): a fixed point y = b + d sits at offset d − db. Linear interpolation inside; where
-    a receding hull uncovers surface (offsets below the first point), linear extrapolation from
-    the first two points; beyond the outer edge the last value."""
+    out by db): a fixed point y = b + d sits at offset d − db.
+
+    Inside the surface, cubic Lagrange interpolation on the four nodes around the point: the
+    values are carried at every step, and linear interpolation smeared them by about
+    ½ t (1 − t) h² f'' a step (t = db/h) — an error that does not fall with the step and made
+    the steady force of a V-prism at trim and the default vessel's F3 drift by 3–6 % as the
+    step was refined. Where a receding hull uncovers surface (offsets below the first point),
+    linear extrapolation along the line through the first point and the first point at least
+    ``span`` beyond it (the panels graded towards the waterline point are smaller than the step's
+    motion, and a slope taken across the first two of them amplified their jitter until the
+    march diverged: a strut of B/L 0.04 at Fn 2); beyond the outer edge the last value."""
     if db == 0.0:
         return lambda a: a
+    n = fs_mid.size
     q = np.minimum(fs_mid + db, fs_mid[-1])
-    i = np.clip(np.searchsorted(fs_mid, q) - 1, 0, fs_mid.size - 2)
-    t = (q - fs_mid[i]) / (fs_mid[i + 1] - fs_mid[i])
-    t = t.reshape((-1,) + (1,) * (ndim - 1))
-    return lambda a: (1 - t) * a[i] + t * a[i + 1]
+    i = np.clip(np.searchsorted(fs_mid, q) - 1, 0, n - 2)
+    inside = q >= fs_mid[0]
+    if n >= 4:
+        st = np.clip(i - 1, 0, n - 4)
+        idx = st[:, None] + np.arange(4)[None, :]
+        xn = fs_mid[idx]
+        w = np.ones((q.size, 4))
+        for a_ in range(4):
+            for b_ in range(4):
+                if a_ != b_:
+                    w[:, a_] *= (q - xn[:, b_]) / (xn[:, a_] - xn[:, b_])
+    else:
+        idx = np.stack([i, i + 1], axis=1)
+        t = (q - fs_mid[i]) / (fs_mid[i + 1] - fs_mid[i])
+        w = np.stack([1 - t, t], axis=1)
+    if not inside.all():
+        j = int(np.clip(np.searchsorted(fs_mid, fs_mid[0] + span), 1, n - 1))
+        out = ~inside
+        t = (q[out] - fs_mid[0]) / (fs_mid[j] - fs_mid[0]) if span >= 0 else np.zeros(out.sum())
+        lin_idx = np.zeros((out.sum(), idx.shape[1]), dtype=int)
+        lin_w = np.zeros((out.sum(), idx.shape[1]))
+        lin_idx[:, 1] = j
+        lin_w[:, 0], lin_w[:, 1] = 1 - t, t
+        idx = idx.copy()
+        w = w.copy()
+        idx[out], w[out] = lin_idx, lin_w
+    w = w.reshape(w.shape + (1,) * (ndim - 1))
+    return lambda a: np.sum(w * a[idx], axis=1)
 
 
 def _verlet(times, g, phi, zeta, bvp, record, carry):
@@ -492,6 +547,21 @@ def radiation_coefficients(res: RadiationMarch, *, forward_speed: float, dofs=DO
     return am, bm, sam, sbm, x
 
 
+def froude_validity(hull: Hull, forward_speed: float, g: float) -> tuple[float, bool]:
+    """The Froude number U/√(g L) (L the waterline length) and whether it is in the 2.5D theory's
+    range, Fn ≥ :data:`FN_MIN`; warns with :class:`~seakeep.errors.ValidityWarning` when not."""
+    length = float(hull.length)
+    fn = float(forward_speed) / math.sqrt(g * length) if length > 0 else math.inf
+    ok = fn >= FN_MIN
+    if not ok:
+        warnings.warn(
+            f"Froude number {fn:.3g} (U = {forward_speed:.4g} m/s, L = {length:.4g} m) is below {FN_MIN}: the 2.5D "
+            "theory neglects the transverse waves and disagrees with Michell's integral there (Faltinsen & Zhao "
+            "1991, §3); use a strip theory ('stf') at this speed. The dataset records it in attrs "
+            "'froude_number' and 'froude_number_valid'.", ValidityWarning, stacklevel=3)
+    return fn, ok
+
+
 def validity(omega, forward_speed, g):
     """Mask τ = ωU/g > 1/4 and warn about the frequencies outside it."""
     tau = np.asarray(omega) * forward_speed / g
@@ -538,6 +608,24 @@ class SteadyFlow:
         there will be atmospheric pressure ... This will not be predicted by our analysis").
         It assumes the transom dry, which it is above a transom-draft Froude number U/√(g T_T) of a
         few (docs/validation.md §4 cites the sources); 0 for a closed stern.
+    quadratic_resistance
+        −∫∫ ½ρ|∇φs|² n_x ds [N]: the resistance of the quadratic Bernoulli term that the linear
+        theory's pressure leaves out (of the same order as the linear pressure's on a hull of
+        finite beam; zero in the thin-hull limit).
+    waterline_energy
+        −∫ ρ g ζ_wl² ḃ dt [N] (both sides, ḃ = −U ∂b/∂x the waterline point's outward speed): the
+        potential energy of the linear surface z = 0 that the moving waterline point uncovers or
+        covers — a term of the linear theory's own energy balance that the exact problem, whose
+        contact line moves with the fluid, does not have.
+    wake_energy
+        The change of the energy per metre [J/m = N] in the cross-plane (both sides) between the
+        first and the last marched section, ½ρ∮φ ∂φ/∂n + ½ρg∫ζ². The linear 2D+t problem conserves
+        energy exactly: ``wave_resistance + quadratic_resistance + waterline_energy ==
+        wake_energy`` (the work of the Bernoulli pressure on the moving contour, plus the
+        surface energy crossing the waterline point, is the energy given to the plane) — a
+        check of the steady pressure and the march at any beam
+        (`tests/hydro/test_steady_pressure.py::test_the_march_conserves_energy`). On a hull of
+        finite beam at high Fn the three terms are of the same size (docs/validation.md §4).
     """
 
     theory: str
@@ -551,6 +639,9 @@ class SteadyFlow:
     surface_elevation: np.ndarray
     x: np.ndarray
     transom_resistance: float = 0.0
+    quadratic_resistance: float = 0.0
+    waterline_energy: float = 0.0
+    wake_energy: float = 0.0
 
     @property
     def pressure_resistance(self) -> float:
@@ -562,10 +653,12 @@ def solve_steady(hull: Hull, *, forward_speed: float, theory: str = "linear", he
                  rho: float = 1025.0, g: float = 9.81, settings: MarchSettings = MarchSettings()) -> SteadyFlow:
     """The steady flow of the 2.5D theory: wave resistance, wave profile, vertical force.
 
-    .. warning:: Validated in the thin-hull limit: a strut of B/L = 0.01 is within 1–4 % of the
-       theory's own closed form (:func:`seakeep.hydro.michell.slender_body_resistance`) at
-       Fn 0.7–2. For hulls of finite beam at high Fn (the Wigley at Fn ≥ 1.5) the resistance
-       is not yet converged in the panels (docs/validation.md §4).
+    .. warning:: Validated against the self-similar wedge entry (V-prisms at trim, within 1–2.5 %)
+       and in the thin-hull limit (a strut of B/L = 0.01 within 1–4 % of the theory's own closed
+       form, :func:`seakeep.hydro.michell.slender_body_resistance`, at Fn 0.7–2). The constant-panel
+       error at the waterline point is not yet removed, and a trimmed hull whose waterline crosses
+       a knuckle carries a local spike there: the trimmed default vessel's F3 is converged only to
+       about 10 % over the stations (docs/validation.md §4). Warns (ValidityWarning) below Fn 0.5.
 
     The linear theory (the seed's §3): (2.3), (2.4) linearised at z = 0,
 
@@ -575,11 +668,18 @@ def solve_steady(hull: Hull, *, forward_speed: float, theory: str = "linear", he
     seed's printed (2.4) carries a minus that its own (2.12) does not), marched from the bow with
     φs = ζs = 0 (2.6) and the body condition (2.5), ∂φs/∂N = U n1/|n_2D| in the vessel frame: the
     normal velocity −U ∂P/∂x · N of the section contour as the hull passes through the plane.
-    The pressure is p = ρ U ∂φs/∂x = −ρ ∂φs/∂t, with ∂φs/∂t found as the solution of its own
-    boundary-value problem (Laplace; −g ζs on the surface by the dynamic condition; the rate of
-    change of the hull's normal velocity on the hull) in the same factorised matrix — differencing
-    φs on the moving hull in time amplified the step-to-step jitter of the surface values and made
-    the resistance depend on the step by a factor 2.
+
+    The pressure is p = ρ U ∂φs/∂x = −ρ ∂φs/∂t at fixed points of the cross-plane. It is found from
+    a boundary-value problem, not by differencing φs in time (which amplified the step-to-step
+    jitter of the surface values): ∂φs/∂t's own hull condition on a moving, deforming contour has
+    besides the rate of the panels' flux the terms of the boundary moving through the field and of
+    the turning normal, and is singular at the waterline point; :mod:`seakeep.hydro.moving_body`
+    derives it and solves instead for the harmonic χ = ∂φs/∂t + W·∇φs, W a conformal velocity
+    field that moves the keel and the waterline point as the contour does. (Before issue 16 the
+    flux rate alone was used: exact for a thin strut, but on a V-prism at trim it gave a pressure
+    that vanished with g.) The contours are resampled by arc length without corner splitting, so
+    that their nodes move smoothly from station to station when the waterline crosses a knuckle
+    (with corners kept, the panel shares jumped there and the sectional force spiked by ±2000 N/m).
 
     Parameters
     ----------
@@ -606,14 +706,17 @@ def solve_steady(hull: Hull, *, forward_speed: float, theory: str = "linear", he
     u = float(forward_speed)
     if not (math.isfinite(u) and u > 0):
         raise InputError(f"forward_speed must be > 0 m/s; got {forward_speed!r}.")
+    froude_validity(hull, u, g)
     wet = hull.wetted(heave=heave, pitch=pitch)
-    py, pz, x_bow, x_end, beam, slope, y_ref, z_ref = _march_geometry(hull, settings.n_body, wet=wet)
+    spacing = float(np.mean(np.diff(wet.x)))
+    py, pz, x_bow, x_end, beam, slope, y_ref, z_ref = _march_geometry(hull, settings.n_body, wet=wet, corner_deg=180.0)
     length = x_bow - x_end
     t_max = length / u
     lam = 2 * math.pi * u * u / g  # transverse wavelength: the diverging waves are shorter
     offs, fs_mid, nsteps = _surface_and_steps(
         settings, beam=beam, y_ref=y_ref, z_ref=z_ref, g=g, u=u, length=length, slope=slope,
-        width=max(8 * beam, 2 * lam, 4 * math.sqrt(g * beam) * t_max), hmax=lam / 24, dx_limits=(length / 80,))
+        width=max(8 * beam, 2 * lam, 4 * math.sqrt(g * beam) * t_max), hmax=lam / 24, dx_limits=(length / 80,),
+        corner=STEADY_CORNER_GRADING)
     xs = np.linspace(x_bow, x_end, nsteps + 1)
     times = (x_bow - xs) / u
     phi = np.zeros((fs_mid.size, 1))
@@ -643,28 +746,45 @@ def solve_steady(hull: Hull, *, forward_speed: float, theory: str = "linear", he
         body, dphidz = cs.solve(flux[:, None], phi_)
         return cs, y[-1], flux, body[:, 0], dphidz
 
-    def pressure(k, cs, zeta_):
-        """p = −ρ ∂φ/∂t on the hull from the problem ∂φ/∂t satisfies: Laplace, −g ζ on the surface
-        (the linear dynamic condition), d(flux)/dt on the hull — no differencing of φ in time."""
-        h = 1e-4 * length
-        dflux = -u * (contour_flux(min(xs[k] + h, x_bow)) - contour_flux(max(xs[k] - h, x_end))) / (
-            min(xs[k] + h, x_bow) - max(xs[k] - h, x_end))
-        psi, _ = cs.solve(dflux[:, None], -g * zeta_)
-        return -rho * psi[:, 0]
+    def motion_flux(cs, motion):
+        vy = 0.5 * (motion.vy[:-1] + motion.vy[1:])
+        vz = 0.5 * (motion.vz[:-1] + motion.vz[1:])
+        return vy * cs.normal_y + vz * cs.normal_z
+
+    def pressure(k, cs, body, phi_, zeta_):
+        """p = −ρ ∂φ/∂t on the hull at fixed points of the plane, from the boundary-value problem
+        of :func:`seakeep.hydro.moving_body.potential_rate` (the full condition on a moving,
+        deforming contour); the contour's flux rate by a central difference in x at fixed nodes
+        over ± one station spacing: it holds ∂²P/∂x², which the C¹ interpolation of the
+        stations makes jump at every station (with a difference step of 10⁻⁴ L the sectional
+        force jittered from station to station and F3 moved by 12 % between 81 and 161
+        stations; over a spacing, within 2 %)."""
+        h = spacing
+        xa, xb = min(xs[k] + h, x_bow), max(xs[k] - h, x_end)
+        dflux = -u * (contour_flux(xa) - contour_flux(xb)) / (xa - xb)
+        motion = ContourMotion(y=py(xs[k]), z=pz(xs[k]), vy=-u * py(xs[k], 1), vz=-u * pz(xs[k], 1), dvn_dt=dflux)
+        rate = potential_rate(cs, motion, body, phi_[:, 0], -g * zeta_[:, 0])
+        return -rho * rate.hull, 0.5 * rho * (rate.tangential_velocity ** 2 + motion_flux(cs, motion) ** 2)
 
     def shifter(db):
-        return _shift(fs_mid, db, 2)
+        return _shift(fs_mid, db, 2, span=2 * abs(db))
 
     p_all = np.zeros_like(flux_all)
+    q_all = np.zeros_like(flux_all)  # ½ρ|∇φ|² on the hull: the quadratic pressure the linear theory leaves out
+    wake = [0.0]
 
     def bvp(k, phi_):
-        cs, bw, flux, _, dz = state(k, phi_)
-        return (cs, bw, flux), dz
+        cs, bw, flux, body, dz = state(k, phi_)
+        return (cs, bw, flux, body, phi_, dz), dz
 
     def record(k, st, zeta_):
-        cs, _, flux = st
+        cs, _, flux, body, phi_, dz = st
         flux_all[k] = flux
-        p_all[k] = pressure(k, cs, zeta_)
+        p_all[k], q_all[k] = pressure(k, cs, body, phi_, zeta_)
+        if k in (0, xs.size - 1):  # the energy per metre in the plane (both sides), at the first and last section
+            kinetic = 0.5 * rho * (np.sum(phi_[:, 0] * dz[:, 0] * cs.fs_length) - np.sum(body * flux * cs.body_length))
+            energy = 2 * (kinetic + 0.5 * rho * g * np.sum(zeta_[:, 0] ** 2 * cs.fs_length))
+            wake[0] += energy if k else -energy
         nz_all[k], len_all[k] = cs.normal_z, cs.body_length
         zeta_all[k] = zeta_[:, 0]
 
@@ -676,16 +796,23 @@ def solve_steady(hull: Hull, *, forward_speed: float, theory: str = "linear", he
     p = p_all
     f3 = -2 * np.sum(p * nz_all * len_all, axis=1)
     rx = 2 * np.sum(p * flux_all / u * len_all, axis=1)
+    rq = -2 * np.sum(q_all * flux_all / u * len_all, axis=1)
+    # the potential energy the linear surface z = 0 gives up or takes on where the waterline point
+    # moves over it: −ρ g ζ_wl² ḃ per unit time, both sides (ḃ = −U ∂b/∂x)
+    zeta_wl_all = 1.5 * zeta_all[:, 0] - 0.5 * zeta_all[:, 1]  # extrapolated to the waterline point
+    rwl = -rho * g * zeta_wl_all**2 * (-u * py(xs, 1)[:, -1]) / u
     order = np.argsort(xs)
     xo = xs[order]
     r_w = float(simpson(rx[order], x=xo))
     f3o = f3[order]
-    zeta_wl = (1.5 * zeta_all[:, 0] - 0.5 * zeta_all[:, 1])[order]  # extrapolated to the waterline point
+    zeta_wl = zeta_wl_all[order]
     return SteadyFlow(
         theory=theory, forward_speed=u, wave_resistance=r_w, wave_profile=(xo, zeta_wl),
         vertical_force_per_length=(xo, f3o), vertical_force=float(simpson(f3o, x=xo)),
         pitch_moment=float(simpson(-xo * f3o, x=xo)), surface_y=fs_mid, surface_elevation=zeta_all[order], x=xo,
         transom_resistance=_transom_resistance(wet, rho=rho, g=g),
+        quadratic_resistance=float(simpson(rq[order], x=xo)), waterline_energy=float(simpson(rwl[order], x=xo)),
+        wake_energy=float(wake[0]),
     )
 
 

@@ -103,10 +103,13 @@ def solve(hull: Hull, *, forward_speed: float, omega, wave_omega=None, wave_dire
     bar.update()
     valid = None
     validity = None
+    froude = None
     if theory == "2.5d-linear":
-        from seakeep.hydro.march import MarchSettings, march_radiation, radiation_coefficients, validity as _validity
+        from seakeep.hydro.march import (MarchSettings, froude_validity, march_radiation, radiation_coefficients,
+                                         validity as _validity)
 
         valid = _validity(w, u, g)
+        froude = froude_validity(hull, u, g)
         sym = any(d in dofs for d in ("Heave", "Pitch"))
         anti = any(d in dofs for d in ("Sway", "Roll", "Yaw"))
         res = march_radiation(hull, w, forward_speed=u, rho=rho, g=g, settings=MarchSettings(n_body=n_panels),
@@ -141,9 +144,16 @@ def solve(hull: Hull, *, forward_speed: float, omega, wave_omega=None, wave_dire
     label = {"stf": "strip theory, Salvesen-Tuck-Faltinsen (1970) with transom terms",
              "strip": "ordinary strip method (Korvin-Kroukovsky & Jacobs 1957)",
              "2.5d-linear": "linear 2.5D theory"}[theory]
-    return hydro_dataset(
+    ds = hydro_dataset(
         omega=w, added_mass=rad.added_mass, radiation_damping=rad.damping, forward_speed=u, dofs=dofs,
         hydrostatic_stiffness=c, theory=theory, rho=rho, g=g, valid=valid,
         validity=validity or f"{label}: no validity limit is imposed (strip theories lose accuracy at high speed and low frequency)",
         **exc, **sections,
     )
+    if froude is None:
+        return ds
+    from seakeep.hydro.march import FN_MIN
+
+    return ds.assign_attrs(froude_number=froude[0], froude_number_valid=int(froude[1]), froude_number_min=FN_MIN,
+                           froude_number_source="Faltinsen & Zhao (1991) §3: agreement with Michell's integral "
+                                                "at Fn > ca. 0.5, large disagreement below (transverse waves neglected)")

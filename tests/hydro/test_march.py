@@ -110,8 +110,8 @@ def test_default_vessel_properties(default_25d):
 
 def test_low_tau_frequencies_are_flagged_and_warned():
     hull = Hull.default(n_stations=15)
-    u = 2.0
-    w = np.array([0.5, 1.0, 3.0, 6.0])  # tau = w U / g = 0.10, 0.20, 0.61, 1.22
+    u = 2.5  # Fn 0.56: inside the theory's Froude range (below it the Froude warning comes too)
+    w = np.array([0.5, 0.9, 3.0, 6.0])  # tau = w U / g = 0.13, 0.23, 0.76, 1.53
     with pytest.warns(ValidityWarning, match=r"2 of 4 frequencies have tau"):
         ds = solve(hull, forward_speed=u, omega=w, theory="2.5d-linear", dofs=("Heave", "Pitch"), n_panels=12)
     assert ds.valid.values.tolist() == [False, False, True, True]
@@ -159,7 +159,7 @@ def test_steady_flow_of_a_prismatic_body_is_zero():
     from seakeep.hydro.march import solve_steady
 
     hull = Hull.prismatic(section="semicircle", beam=1.0, draft=0.5, length=5.0, n_stations=5)
-    flow = solve_steady(hull, forward_speed=3.0)
+    flow = solve_steady(hull, forward_speed=4.0)  # Fn 0.57
     assert flow.wave_resistance == 0.0
     assert np.all(flow.surface_elevation == 0.0)
 
@@ -167,8 +167,8 @@ def test_steady_flow_of_a_prismatic_body_is_zero():
 def test_a_dry_transom_adds_its_missing_hydrostatic_force():
     """A box ends in a transom of area B T, centroid T/2 deep: running dry it lacks ρ g B T²/2,
     the share of the steady resistance the 2.5D hull pressure cannot give; a closed stern has
-    none. The default vessel's pressure resistance at Fn 1.14 and the seed's trim is positive
-    although the hull-pressure part is not (docs/validation.md §4)."""
+    none; the default vessel's immersed transom at Fn 1.14 and the seed's trim has its share
+    (docs/validation.md §4)."""
     from seakeep.hydro.march import solve_steady
 
     box = Hull.prismatic(section="rectangle", beam=0.2, draft=0.1, length=2.0, n_stations=5)
@@ -179,7 +179,8 @@ def test_a_dry_transom_adds_its_missing_hydrostatic_force():
     assert wig.transom_resistance == 0.0
     hull = Hull.default(n_stations=41)
     flow = solve_steady(hull, forward_speed=1.14 * math.sqrt(G * hull.length), pitch=-math.radians(1.62), rho=1000.0)
-    assert flow.wave_resistance < 0 < flow.pressure_resistance
+    assert flow.pressure_resistance == pytest.approx(flow.wave_resistance + flow.transom_resistance, rel=1e-12)
+    assert flow.transom_resistance > 0
 
 
 def test_kramers_kronig_residual_of_the_2p5d_theory_is_small():
@@ -220,11 +221,13 @@ def test_slender_body_resistance_tends_to_michell_at_high_froude_number():
     assert ratios[2] == pytest.approx(1.0, abs=0.02)
 
 
-@pytest.mark.parametrize("fn, tol", [(0.7, 0.03), (1.0, 0.03), (2.0, 0.05)])
-def test_steady_resistance_of_a_thin_strut_matches_the_slender_body_integral(fn, tol):
+@pytest.mark.parametrize("fn", [0.7, 1.0, 2.0])
+def test_steady_resistance_of_a_thin_strut_matches_the_slender_body_integral(fn):
     """The marched steady flow against the theory's own thin-hull closed form (the energy its
-    cross-plane sources radiate): a parabolic strut of B/L = 0.01, B/T = 0.04. Measured 1.2 %,
-    0.9 % and 3.5 % off at Fn 0.7, 1 and 2, independent of the number of stations (41 … 161)."""
+    cross-plane sources radiate): a parabolic strut of B/L = 0.01, B/T = 0.04, within the issue's
+    3.5 %. Measured 0.7 %, 0.5 % and 0.8 % below it at Fn 0.7, 1 and 2 (1.2 %, 0.9 %, 3.5 % before
+    the surface values were carried by cubic interpolation, issue 16)."""
+    tol = 0.035
     from seakeep.hydro import slender_body_resistance, solve_steady
 
     hull = Hull.wigley(length=1.0, beam=0.01, draft=0.25, n_stations=81, n_points=41)
@@ -234,22 +237,20 @@ def test_steady_resistance_of_a_thin_strut_matches_the_slender_body_integral(fn,
     assert flow.wave_profile[1].max() > 0  # a bow crest
 
 
-def test_finite_beam_departs_from_the_thin_hull_form_with_beam_over_draft_not_slenderness():
-    """The 2.5D body condition sits on the hull, the thin-hull integrals' on the centreplane: at
-    Fn 0.7 the ratio of the two depends on the section's B/T (the beam the diverging waves, of
-    transverse wavenumber ~ 1/T, see) and not on B/L — Wigley hulls of B/L 0.1 and 0.025 at
-    B/T = 0.4 agree within 1.5 % (0.935, 0.937) — and falls as B/T grows: 0.99 (the thin strut,
-    B/T 0.04), 0.94, 0.86, 0.75, 0.59 at B/T 0.4, 0.8, 1.6, 3.2 (docs/validation.md §4)."""
+def test_finite_beam_resistance_tends_to_the_thin_hull_form_as_the_beam_vanishes():
+    """At fixed length and draft the marched resistance meets the theory's thin-hull integral as
+    B → 0 (Fn 0.7, B/L 0.02, 0.01, 0.005: 0.993, 0.994, 0.995). Before issue 16 the steady
+    pressure lacked the terms of a contour moving through the field, and the ratio fell with B/T
+    to 0.59 at B/T 3.2; with them the Wigley family stays within 0.90–1.01 (docs/validation.md §4),
+    and its finite-beam values are checked by the energy identity
+    (`test_steady_pressure.py::test_the_march_conserves_energy`)."""
     from seakeep.hydro import slender_body_resistance, solve_steady
 
     u = 0.7 * math.sqrt(G)
-
-    def ratio(beam, draft):
-        hull = Hull.wigley(length=1.0, beam=beam, draft=draft, n_stations=81)
-        return solve_steady(hull, forward_speed=u, rho=1000.0).wave_resistance / slender_body_resistance(
-            hull, u, rho=1000.0)
-
-    wide, narrow = ratio(0.1, 0.25), ratio(0.025, 0.0625)  # both B/T = 0.4
-    assert wide == pytest.approx(narrow, rel=0.015)
-    r = [ratio(0.01, 0.25), wide, ratio(0.1, 0.125), ratio(0.1, 0.0625), ratio(0.1, 0.03125)]
-    assert all(a > b for a, b in zip(r, r[1:])), r
+    ratios = []
+    for beam in (0.02, 0.01, 0.005):
+        hull = Hull.wigley(length=1.0, beam=beam, draft=0.25, n_stations=81)
+        ratios.append(solve_steady(hull, forward_speed=u, rho=1000.0).wave_resistance
+                      / slender_body_resistance(hull, u, rho=1000.0))
+    np.testing.assert_allclose(ratios, 1.0, atol=0.01)
+    assert abs(ratios[2] - ratios[1]) < abs(ratios[1] - ratios[0]) + 1e-3
