@@ -2,7 +2,9 @@
 
 Case (issue 4): the built-in fast vessel at Fn = 0.57, 40 encounter frequencies, heave+pitch and
 sway+roll+yaw, 60 stations. Targets: under 2 s on one core, and under 3x the strip-theory time
-of the same run. Prints a table and writes JSON (``bench/results/hydro_2p5d.json``). One core:
+of the same run. Issue 16 adds the steady flow (the default vessel at Fn 1.14 and the seed's 1.62°
+trim, 41 stations, the default settings) and asks both the radiation and the steady flow to stay
+under 1 s. Prints a table and writes JSON (``bench/results/hydro_2p5d.json``). One core:
 ``OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 python3 bench/hydro_2p5d.py``.
 """
 
@@ -36,15 +38,23 @@ def main() -> int:
     for theory in ("2.5d-linear", "stf"):
         best, med = _best(lambda: solve(hull, forward_speed=u, omega=omega, theory=theory))
         rows.append({"theory": theory, "best_s": best, "median_s": med, "frequencies": 40, "stations": 60, "dofs": 5})
+    from seakeep.hydro import solve_steady
+
+    hull41 = Hull.default(n_stations=41)
+    u114 = 1.14 * math.sqrt(9.81 * hull41.length)
+    best, med = _best(lambda: solve_steady(hull41, forward_speed=u114, pitch=-math.radians(1.62), rho=1000.0))
+    steady = {"theory": "steady", "best_s": best, "median_s": med, "stations": 41}
     ratio = rows[0]["best_s"] / rows[1]["best_s"]
     print(f"{'theory':<12} {'best [s]':>9} {'median [s]':>11}  case")
     for r in rows:
         print(f"{r['theory']:<12} {r['best_s']:>9.3f} {r['median_s']:>11.3f}  default vessel Fn 0.57, 40 w, 5 DOFs, 60 stations")
-    print(f"2.5D / STF time: {ratio:.2f} (target < 3); 2.5D target < 2 s")
+    print(f"{'steady':<12} {steady['best_s']:>9.3f} {steady['median_s']:>11.3f}  default vessel Fn 1.14, trim 1.62 deg, 41 stations")
+    print(f"2.5D / STF time: {ratio:.2f} (target < 3); 2.5D radiation and steady flow targets < 1 s")
     sys.path.insert(0, str(Path(__file__).parent))
     from _report import write
 
-    write("hydro_2p5d", {"targets": {"2.5d_s": 2.0, "ratio_to_stf": 3.0}, "ratio_to_stf": ratio, "results": rows})
+    write("hydro_2p5d", {"targets": {"2.5d_s": 1.0, "steady_s": 1.0, "ratio_to_stf": 3.0}, "ratio_to_stf": ratio,
+                        "results": rows + [steady]})
     return 0
 
 

@@ -606,9 +606,12 @@ def _demo_steady_and_plate(hull, speed) -> None:
 
     flow = solve_steady(hull, forward_speed=speed, pitch=-math.radians(1.62))
     x, zeta = flow.wave_profile
+    work = flow.wave_resistance + flow.quadratic_resistance + flow.waterline_energy
     print(f"\nlinear 2.5D steady flow at 1.62 deg trim (stern down): largest wave elevation at the hull "
           f"{zeta.max() / hull.draft:.2f} T at x = {x[np.argmax(zeta)]:.3g} m, dynamic vertical force "
-          f"{flow.vertical_force:.3g} N, pitch moment {flow.pitch_moment:.3g} N m")
+          f"{flow.vertical_force:.3g} N, pitch moment {flow.pitch_moment:.3g} N m, wave resistance "
+          f"{flow.wave_resistance:.3g} N (+ {flow.transom_resistance:.3g} N of the dry transom); energy balance of "
+          f"the march: work {work:.4g} N against {flow.wake_energy:.4g} J/m left in the plane")
     plate = Hull.flat_plate(length=hull.length, draft=0.1 * hull.length)
     m = 2 * 1025.0 * (0.1 * hull.length) ** 2 / math.pi
     print("Chapman's plate (T/L = 0.1) in sway, linear 2.5D with the leading-edge force, against the "

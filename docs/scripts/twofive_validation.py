@@ -1,7 +1,7 @@
 """Figures and tables of docs/validation.md §4 (linear 2.5D theory).
 
-Run from the repository root: ``python3 docs/scripts/twofive_validation.py`` (well under a
-minute). Writes docs/figures/twofive_sections_fn*.png (sectional heave added mass and damping of
+Run from the repository root: ``python3 docs/scripts/twofive_validation.py [radiation|steady|plate]``
+(a few minutes for all). Writes docs/figures/twofive_sections_fn*.png (sectional heave added mass and damping of
 the default vessel at ω√(L/g) = 2.26, 4.97, 6.77, 2.5D linear beside STF: the linear-theory
 curves of the seed's Fig. 6, with the paper's axes: X = −L/2 at the bow) and prints the
 convergence table under halving of the panels and the marching step.
@@ -141,6 +141,74 @@ def steady_default_figure():
           f"R_w = {flow.wave_resistance:.3g} N")
 
 
+def vprism_figure():
+    """The V-prisms of tests/data at 4° trim and g → 0 against the self-similar wedge entry
+    (tests/oracles/rhombus.py): f3 / (ρ V² h C(β)) along the hull, and the same with the pressure
+    of the flux rate alone (the formulation before issue 16), which vanishes with g."""
+    import sys
+
+    from seakeep.hydro import solve_steady
+
+    sys.path.insert(0, str(ROOT / "tests" / "oracles"))
+    from rhombus import wedge_force_coefficient
+
+    tau, u = math.radians(4.0), 10.0
+    v = u * math.tan(tau)
+    fig, ax = plt.subplots(figsize=(7, 4), layout="constrained")
+    print("\n| deadrise | C(β) oracle | C tan²β/π | f3 / oracle where h ≥ h_transom / 2 (min … max) |")
+    print("|---|---|---|---|")
+    for beta, mk in ((10, "o"), (20, "s"), (30, "^")):
+        hull = Hull.from_file(ROOT / "tests" / "data" / f"vprism_{beta}.toml")
+        flow = solve_steady(hull, forward_speed=u, pitch=-tau, g=0.01, rho=1000.0,
+                            settings=MarchSettings(fs_width=8.0, fs_panel_max=0.05))
+        x, f3 = flow.vertical_force_per_length
+        keep = x < 0.8 - 1e-9
+        x, f3 = x[keep], f3[keep]
+        depth = (0.8 - x) * math.tan(tau)
+        c = wedge_force_coefficient(math.radians(beta))[0]
+        r = f3 / (1000.0 * v * v * depth * c)
+        ax.plot(x, r, "-" + mk, ms=3, label=f"β = {beta}°")
+        clear = (depth >= 0.5 * depth.max()) & (x > x.min() + 0.02)
+        print(f"| {beta}° | {c:.4f} | {c * math.tan(math.radians(beta)) ** 2 / math.pi:.4f} | "
+              f"{r[clear].min():.4f} … {r[clear].max():.4f} |")
+    ax.axhline(1.0, color="0.6", lw=0.8)
+    ax.set_ylim(0.95, 1.3)
+    ax.set_xlabel("x [m] (keel leaves the water at x = 0.8 m; transom at −1 m)")
+    ax.set_ylabel("f3 / (ρ V² h C(β))")
+    ax.set_title("V-prism, 4° trim, g → 0: f3 over the self-similar wedge entry")
+    ax.legend()
+    fig.savefig(FIG / "twofive_vprism.png", dpi=110)
+    plt.close(fig)
+
+
+def steady_convergence_table():
+    """The trimmed default vessel's F3, M5, R_w over stations, body panels and step, and the Wigley
+    (B/L 0.1) resistance over panels at Fn 1, 1.5, 2."""
+    from seakeep.hydro import solve_steady, slender_body_resistance
+
+    hull0 = Hull.default(n_stations=41)
+    u = 1.14 * math.sqrt(G * hull0.length)
+    print("\n| stations | n_body | dx | F3 [N] | M5 [N m] | R_w [N] | max ζ / T | max / median |f3| |")
+    print("|---|---|---|---|---|---|---|---|")
+    for nst, nb, dx in ((41, 24, None), (81, 24, None), (161, 24, None), (81, 48, None), (81, 24, 0.005)):
+        hull = Hull.default(n_stations=nst)
+        f = solve_steady(hull, forward_speed=u, pitch=-math.radians(1.62), rho=1000.0,
+                         settings=MarchSettings(n_body=nb, dx=dx))
+        f3 = f.vertical_force_per_length[1]
+        print(f"| {nst} | {nb} | {dx or 'default'} | {f.vertical_force:.2f} | {f.pitch_moment:.2f} | "
+              f"{f.wave_resistance:.3f} | {f.wave_profile[1].max() / hull.draft:.3f} | "
+              f"{np.abs(f3).max() / np.median(np.abs(f3)):.1f} |")
+    print("\n| Wigley B/L 0.1, B/T 1.6: R_w / slender | Fn 1 | Fn 1.5 | Fn 2 |")
+    print("|---|---|---|---|")
+    wig = Hull.wigley(length=1.0, beam=0.1, draft=0.0625, n_stations=81)
+    for nb in (24, 48):
+        cells = []
+        for fn in (1.0, 1.5, 2.0):
+            uu = fn * math.sqrt(G)
+            cells.append(f"{solve_steady(wig, forward_speed=uu, rho=1000.0, settings=MarchSettings(n_body=nb)).wave_resistance / slender_body_resistance(wig, uu, rho=1000.0):.3f}")
+        print(f"| n_body {nb} | " + " | ".join(cells) + " |")
+
+
 def chapman_plate_figure():
     """Chapman's plate (L/T = 10) in sway and yaw over frequency at three Froude numbers, with the
     slender-wing limits of U → ∞ (m = 2ρT²/π): A22 → mL, B22 → Um, A66 → mL³/12 + U²mL/(2ω²);
@@ -186,12 +254,20 @@ def chapman_plate_figure():
 
 
 if __name__ == "__main__":
+    import sys
+
     FIG.mkdir(parents=True, exist_ok=True)
-    print("| Fn | theory | A33/(ρ∇) / B33/(ρ∇)·√(L/g) at ω√(L/g) = 2.26, 4.97, 6.77 |")
-    print("|---|---|---|")
-    for fn in (0.57, 1.14):
-        sections_figure(fn)
-    convergence_table()
-    resistance_figure()
-    steady_default_figure()
-    chapman_plate_figure()
+    only = set(sys.argv[1:])  # e.g. "steady": the steady-flow figures and tables only
+    if not only or "radiation" in only:
+        print("| Fn | theory | A33/(ρ∇) / B33/(ρ∇)·√(L/g) at ω√(L/g) = 2.26, 4.97, 6.77 |")
+        print("|---|---|---|")
+        for fn in (0.57, 1.14):
+            sections_figure(fn)
+        convergence_table()
+    if not only or "steady" in only:
+        resistance_figure()
+        steady_default_figure()
+        vprism_figure()
+        steady_convergence_table()
+    if not only or "plate" in only:
+        chapman_plate_figure()
