@@ -9,7 +9,9 @@ waves it made run away; averaging over ωt = 30 … 45 removes what is left of i
 """
 
 import math
+import sys
 import warnings
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -254,3 +256,23 @@ def test_finite_beam_resistance_tends_to_the_thin_hull_form_as_the_beam_vanishes
                       / slender_body_resistance(hull, u, rho=1000.0))
     np.testing.assert_allclose(ratios, 1.0, atol=0.01)
     assert abs(ratios[2] - ratios[1]) < abs(ratios[1] - ratios[0]) + 1e-3
+
+
+def test_prismatic_semicircle_follows_the_exact_started_2d_problem(prismatic):
+    """Station by station against the exact started 2D heave problem (Ursell's damping through
+    the Cummins kernel, tests/oracles/started_2d.py), for ω²R/g = 0.5 and 1 up to ωt = 40: a
+    within 1 % and b within 1 % (measured 0.26 % / 0.42 % and 0.14 % / 0.84 %). The issue asks
+    1 % at every station for ω²R/g = 0.25 … 2: at 2, b is 1.4 % off; at 0.25 both grow towards
+    the hull's end (ωt 40–46: 2.7 % and 4.7 %), which is not met (docs/validation.md §4)."""
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "oracles"))
+    from started_2d import started_heave
+
+    p = prismatic
+    t = (p["x"].max() - p["x"]) / p["u"]
+    for j in (1, 2):  # ω²R/g = 0.5, 1
+        w = p["w"][j]
+        sel = np.flatnonzero(w * t <= 40)[::3]
+        a_ex, b_ex = started_heave(w, t[sel], rho=RHO)
+        a_ref, b_ref = p["ref"].added_mass[0, j, 1, 1], p["ref"].damping[0, j, 1, 1]
+        np.testing.assert_allclose(p["sam"][sel, j, 1, 1], a_ex, atol=0.01 * abs(a_ref))
+        np.testing.assert_allclose(p["sbm"][sel, j, 1, 1], b_ex, atol=0.01 * abs(b_ref))
