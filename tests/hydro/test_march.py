@@ -228,7 +228,7 @@ def test_steady_resistance_of_a_thin_strut_matches_the_slender_body_integral(fn)
     """The marched steady flow against the theory's own thin-hull closed form (the energy its
     cross-plane sources radiate): a parabolic strut of B/L = 0.01, B/T = 0.04, within the issue's
     3.5 %. Measured 0.7 %, 0.5 % and 0.8 % below it at Fn 0.7, 1 and 2 (1.2 %, 0.9 %, 3.5 % before
-    the surface values were carried by cubic interpolation, issue 16)."""
+    issue 16)."""
     tol = 0.035
     from seakeep.hydro import slender_body_resistance, solve_steady
 
