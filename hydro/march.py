@@ -252,14 +252,11 @@ def _shift(fs_mid, db, ndim, span=0.0):
     if not inside.all():
         j = int(np.clip(np.searchsorted(fs_mid, fs_mid[0] + span), 1, n - 1))
         out = ~inside
-        t = (q[out] - fs_mid[0]) / (fs_mid[j] - fs_mid[0]) if span >= 0 else np.zeros(out.sum())
-        lin_idx = np.zeros((out.sum(), idx.shape[1]), dtype=int)
-        lin_w = np.zeros((out.sum(), idx.shape[1]))
-        lin_idx[:, 1] = j
-        lin_w[:, 0], lin_w[:, 1] = 1 - t, t
-        idx = idx.copy()
-        w = w.copy()
-        idx[out], w[out] = lin_idx, lin_w
+        t = (q[out] - fs_mid[0]) / (fs_mid[j] - fs_mid[0])
+        idx[out] = 0  # the line through the first point (index 0, weight 1 − t) and point j
+        idx[out, 1] = j
+        w[out] = 0.0
+        w[out, 0], w[out, 1] = 1 - t, t
     w = w.reshape(w.shape + (1,) * (ndim - 1))
     return lambda a: np.sum(w * a[idx], axis=1)
 
@@ -653,12 +650,13 @@ def solve_steady(hull: Hull, *, forward_speed: float, theory: str = "linear", he
                  rho: float = 1025.0, g: float = 9.81, settings: MarchSettings = MarchSettings()) -> SteadyFlow:
     """The steady flow of the 2.5D theory: wave resistance, wave profile, vertical force.
 
-    .. warning:: Validated against the self-similar wedge entry (V-prisms at trim, within 1–2.5 %)
-       and in the thin-hull limit (a strut of B/L = 0.01 within 1–4 % of the theory's own closed
-       form, :func:`seakeep.hydro.michell.slender_body_resistance`, at Fn 0.7–2). The constant-panel
-       error at the waterline point is not yet removed, and a trimmed hull whose waterline crosses
-       a knuckle carries a local spike there: the trimmed default vessel's F3 is converged only to
-       about 10 % over the stations (docs/validation.md §4). Warns (ValidityWarning) below Fn 0.5.
+    .. warning:: Validated against the self-similar wedge entry (V-prisms at trim, within 2 % where
+       the immersion is at least half the transom's), ∂φ/∂t at fixed points, the march's exact
+       energy balance (≤ 1 %) and the thin-hull limit (a strut of B/L = 0.01 within 1 % of
+       :func:`seakeep.hydro.michell.slender_body_resistance` at Fn 0.7–2). The constant-panel
+       error at the waterline point grows towards the bow (4–7 % at a quarter of the transom's
+       immersion), and finite-beam hulls at Fn ≥ 1.5 move by 2–3 % with the panels
+       (docs/validation.md §4). Warns (ValidityWarning) below Fn 0.5.
 
     The linear theory (the seed's §3): (2.3), (2.4) linearised at z = 0,
 
@@ -744,27 +742,18 @@ def solve_steady(hull: Hull, *, forward_speed: float, theory: str = "linear", he
         vy, vz = -u * 0.5 * (dy[:-1] + dy[1:]), -u * 0.5 * (dz[:-1] + dz[1:])
         flux = vy * cs.normal_y + vz * cs.normal_z
         body, dphidz = cs.solve(flux[:, None], phi_)
-        return cs, y[-1], flux, body[:, 0], dphidz
+        motion = ContourMotion(y=y, z=z, vy=-u * dy, vz=-u * dz, dvn_dt=flux_rate(k))
+        return cs, y[-1], flux, body[:, 0], dphidz, motion
 
-    def motion_flux(cs, motion):
-        vy = 0.5 * (motion.vy[:-1] + motion.vy[1:])
-        vz = 0.5 * (motion.vz[:-1] + motion.vz[1:])
-        return vy * cs.normal_y + vz * cs.normal_z
-
-    def pressure(k, cs, body, phi_, zeta_):
-        """p = −ρ ∂φ/∂t on the hull at fixed points of the plane, from the boundary-value problem
-        of :func:`seakeep.hydro.moving_body.potential_rate` (the full condition on a moving,
-        deforming contour); the contour's flux rate by a central difference in x at fixed nodes
-        over ± one station spacing: it holds ∂²P/∂x², which the C¹ interpolation of the
-        stations makes jump at every station (with a difference step of 10⁻⁴ L the sectional
+    def flux_rate(k):
+        """The rate of the contour's flux at fixed nodes, for the boundary-value problem of
+        :func:`seakeep.hydro.moving_body.potential_rate` (the full condition on a moving,
+        deforming contour), by a central difference in x over ± one station spacing: it holds
+        ∂²P/∂x², which the C¹ interpolation of the stations makes jump at every station (with a difference step of 10⁻⁴ L the sectional
         force jittered from station to station and F3 moved by 12 % between 81 and 161
         stations; over a spacing, within 2 %)."""
-        h = spacing
-        xa, xb = min(xs[k] + h, x_bow), max(xs[k] - h, x_end)
-        dflux = -u * (contour_flux(xa) - contour_flux(xb)) / (xa - xb)
-        motion = ContourMotion(y=py(xs[k]), z=pz(xs[k]), vy=-u * py(xs[k], 1), vz=-u * pz(xs[k], 1), dvn_dt=dflux)
-        rate = potential_rate(cs, motion, body, phi_[:, 0], -g * zeta_[:, 0])
-        return -rho * rate.hull, 0.5 * rho * (rate.tangential_velocity ** 2 + motion_flux(cs, motion) ** 2)
+        xa, xb = min(xs[k] + spacing, x_bow), max(xs[k] - spacing, x_end)
+        return -u * (contour_flux(xa) - contour_flux(xb)) / (xa - xb)
 
     def shifter(db):
         return _shift(fs_mid, db, 2, span=2 * abs(db))
@@ -774,13 +763,16 @@ def solve_steady(hull: Hull, *, forward_speed: float, theory: str = "linear", he
     wake = [0.0]
 
     def bvp(k, phi_):
-        cs, bw, flux, body, dz = state(k, phi_)
-        return (cs, bw, flux, body, phi_, dz), dz
+        cs, bw, flux, body, dz, motion = state(k, phi_)
+        return (cs, bw, flux, body, phi_, dz, motion), dz
 
     def record(k, st, zeta_):
-        cs, _, flux, body, phi_, dz = st
+        """p = −ρ ∂φ/∂t on the hull at fixed points of the plane, and ½ρ|∇φ|² there."""
+        cs, _, flux, body, phi_, dz, motion = st
         flux_all[k] = flux
-        p_all[k], q_all[k] = pressure(k, cs, body, phi_, zeta_)
+        rate = potential_rate(cs, motion, body, phi_[:, 0], -g * zeta_[:, 0])
+        p_all[k] = -rho * rate.hull
+        q_all[k] = 0.5 * rho * (rate.tangential_velocity**2 + flux**2)
         if k in (0, xs.size - 1):  # the energy per metre in the plane (both sides), at the first and last section
             kinetic = 0.5 * rho * (np.sum(phi_[:, 0] * dz[:, 0] * cs.fs_length) - np.sum(body * flux * cs.body_length))
             energy = 2 * (kinetic + 0.5 * rho * g * np.sum(zeta_[:, 0] ** 2 * cs.fs_length))

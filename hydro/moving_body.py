@@ -111,7 +111,7 @@ class PotentialRate:
     chi_fs_dphidz: np.ndarray
     chi_dipole: float
     field: tuple
-    tangential_velocity: np.ndarray | None = None
+    tangential_velocity: np.ndarray
 
     def velocity(self, y, z):
         """W at points (y, z) [m/s]: ``(W_y, W_z)``."""
