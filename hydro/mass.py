@@ -120,6 +120,23 @@ class MassProperties:
         out.flags.writeable = False
         return out
 
+    def gravity_stiffness(self, g: float) -> np.ndarray:
+        """6×6 restoring of the mass's weight about the vessel-frame origin [N/m, N, N m/rad].
+
+        The weight m g acting at G = (x_G, y_G, z_G) adds −m g z_G to roll and pitch (a high G
+        destabilises) and the yaw couplings C46 = m g x_G, C56 = m g y_G: the mass's part of the paper's
+        restoring (eq. 2.21), whose buoyancy part is :func:`~seakeep.hydro.hydrostatics`'.
+        Zero outside rows Roll and Pitch.
+        """
+        c = np.zeros((6, 6))
+        xg, yg, zg = self.center_of_gravity
+        m = self.mass
+        c[3, 3] = c[4, 4] = -m * g * zg
+        c[3, 5] = m * g * xg
+        c[4, 5] = m * g * yg
+        c.flags.writeable = False
+        return c
+
     def scaled(self, factor: float, *, rho_ratio: float = 1.0) -> "MassProperties":
         """Froude-scaled copy: lengths × factor, mass × factor³ × rho_ratio."""
         if not (math.isfinite(factor) and factor > 0):

@@ -6,22 +6,12 @@ import numpy as np
 import xarray as xr
 from scipy.interpolate import CubicSpline
 
-from seakeep.conventions import dof_indices
+from seakeep.conventions import dof_indices, vertical_arms
 from seakeep.errors import InputError
 from seakeep.hydro.dataset import check_dataset
 from seakeep.hydro.mass import MassProperties
 
 __all__ = ["rao", "point_motion", "point_acceleration"]
-
-
-def _gravity_stiffness(mp: MassProperties, g: float) -> np.ndarray:
-    c = np.zeros((6, 6))
-    xg, yg, zg = mp.center_of_gravity
-    m = mp.mass
-    c[3, 3] = c[4, 4] = -m * g * zg
-    c[3, 5] = m * g * xg
-    c[4, 5] = m * g * yg
-    return c
 
 
 def rao(ds: xr.Dataset, mass_properties: MassProperties, *, wave_omega=None, wave_direction=None) -> xr.DataArray:
@@ -63,7 +53,7 @@ def rao(ds: xr.Dataset, mass_properties: MassProperties, *, wave_omega=None, wav
     m = mass_properties.mass_matrix[np.ix_(idx, idx)]
     c = ds["hydrostatic_stiffness"].values.copy()
     if not ds.attrs.get("stiffness_includes_gravity", 0):
-        c = c + _gravity_stiffness(mass_properties, g)[np.ix_(idx, idx)]
+        c = c + mass_properties.gravity_stiffness(g)[np.ix_(idx, idx)]
     w = ds["omega"].values
     we = sub["encounter_omega"].values
     awe = np.abs(we)
@@ -94,13 +84,9 @@ def point_motion(rao_da: xr.DataArray, point) -> xr.DataArray:
     """Vertical motion transfer function at a point (x, y, z) of the vessel [m per m of wave]:
     z_p = η3 + y η4 − x η5 (small rotations; positive roll lifts port, positive pitch lowers the
     bow). See :func:`point_acceleration` for the acceleration."""
-    x, y, _ = (float(v) for v in point)
-    dofs = list(rao_da["dof"].values)
-    out = 0
-    for name, arm in (("Heave", 1.0), ("Roll", y), ("Pitch", -x)):
-        if name in dofs:
-            out = out + arm * rao_da.sel(dof=name, drop=True)
-    return out
+    dofs = [str(d) for d in rao_da["dof"].values]
+    arms = xr.DataArray(vertical_arms(point, dofs), dims="dof", coords={"dof": rao_da["dof"].values})
+    return (arms * rao_da).sum("dof")
 
 
 def point_acceleration(rao_da: xr.DataArray, point) -> xr.DataArray:

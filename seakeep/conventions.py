@@ -59,6 +59,7 @@ __all__ = [
     "ned_to_vessel",
     "paper_to_vessel_point",
     "trim_bow_up",
+    "vertical_arms",
     "time_harmonic",
     "from_capytaine_phasor",
     "wavenumber",
@@ -216,6 +217,35 @@ def paper_to_vessel_point(points) -> np.ndarray:
     if p.shape[-1:] != (3,):
         raise DimensionError(f"points have shape {p.shape}, expected (..., 3) coordinates (x, y, z).")
     return p * np.array([-1.0, -1.0, 1.0])
+
+
+def vertical_arms(point, dofs) -> np.ndarray:
+    """Arms of the vertical motion at a point of the vessel, one per DOF of ``dofs``.
+
+    For small motions the vertical displacement at (x, y[, z]) [m] is z_p = η3 + y η4 − x η5
+    (positive roll lowers starboard, so lifts a point to port; positive pitch lowers the bow);
+    ``vertical_arms(point, dofs) @ eta`` is z_p, and the same arms give its velocity and
+    acceleration. Surge, sway and yaw have arm 0.
+
+    Parameters
+    ----------
+    point
+        (x, y) or (x, y, z) in the vessel frame [m].
+    dofs
+        DOF names, in the order of the motion vector.
+
+    Returns
+    -------
+    numpy.ndarray
+        (len(dofs),) arms: 1 for Heave, y [m] for Roll, −x [m] for Pitch, 0 otherwise.
+    """
+    p = np.asarray(point, dtype=float)
+    if p.ndim != 1 or p.size not in (2, 3) or not np.all(np.isfinite(p)):
+        raise DimensionError(f"a point is (x, y) or (x, y, z) in metres, finite; got {point!r}.")
+    x, y = float(p[0]), float(p[1])
+    arm = {"Heave": 1.0, "Roll": y, "Pitch": -x}
+    idx = dof_indices(dofs)  # validates the names
+    return np.array([arm.get(DOF_NAMES[i], 0.0) for i in idx])
 
 
 def trim_bow_up(pitch):

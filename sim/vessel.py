@@ -36,12 +36,6 @@ def cache_dir() -> Path:
     return Path(os.environ.get("SEAKEEP_CACHE", Path.home() / ".cache" / "seakeep"))
 
 
-def _gravity_stiffness(mass: MassProperties, g: float) -> np.ndarray:
-    from seakeep.hydro.rao import _gravity_stiffness as gs
-
-    return gs(mass, g)
-
-
 @dataclass(frozen=True)
 class VesselModel:
     """Everything :func:`seakeep.sim.simulate` needs, for the DOFs ``dofs`` (vessel frame, SI).
@@ -179,7 +173,7 @@ class VesselModel:
         mm = mass.mass_matrix[np.ix_(idx, idx)]
         c = ds["hydrostatic_stiffness"].values.copy()
         if not ds.attrs.get("stiffness_includes_gravity", 0):
-            c = c + _gravity_stiffness(mass, g)[np.ix_(idx, idx)]
+            c = c + mass.gravity_stiffness(g)[np.ix_(idx, idx)]
         cdamp = np.zeros_like(c)
         if course_keeping is not None:
             tc = float(course_keeping)

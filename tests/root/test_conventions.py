@@ -141,3 +141,23 @@ def test_encounter_frequency_head_following_beam():
 def test_knots():
     assert cv.knots_to_mps(1.0) == pytest.approx(0.514444, rel=1e-6)
     assert cv.mps_to_knots(cv.knots_to_mps(35.0)) == pytest.approx(35.0)
+
+
+def test_vertical_arms_are_the_linearised_rigid_body_motion():
+    """z_p = η3 + y η4 − x η5 is the first-order vertical displacement of a point under the
+    rotation R = Rx(η4) Ry(η5) (right-handed about x fwd, y port, z up): checked against the
+    exact rotation at angles of 1e-6 rad, where the second-order terms are 1e-12 relative."""
+    from scipy.spatial.transform import Rotation
+
+    from seakeep.conventions import vertical_arms
+
+    p = np.array([12.0, -3.0, 1.5])
+    dofs = ("Surge", "Heave", "Roll", "Pitch", "Yaw")
+    eta = np.array([0.3, 0.2, 2e-6, -1e-6, 1.5e-6])
+    rot = Rotation.from_euler("xyz", [eta[2], eta[3], eta[4]]).as_matrix()
+    dz_exact = (rot @ p)[2] - p[2] + eta[1]
+    dz = vertical_arms(p, dofs) @ eta
+    assert dz == pytest.approx(dz_exact, rel=1e-5)
+    assert vertical_arms(p[:2], ("Pitch", "Heave")).tolist() == [-12.0, 1.0]
+    with pytest.raises(ValueError, match="not a DOF"):
+        vertical_arms(p, ("Bob",))
