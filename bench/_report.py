@@ -11,9 +11,13 @@ from pathlib import Path
 
 def write(name: str, payload: dict) -> Path:
     """Add the machine context to ``payload``, write ``bench/results/<name>.json`` and print it."""
-    out = {"benchmark": name, **payload,
-           "threads": {k: os.environ.get(k) for k in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS")},
-           "python": sys.version.split()[0], "machine": platform.machine()}
+    out = {
+        "benchmark": name,
+        **payload,
+        "threads": {k: os.environ.get(k) for k in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS")},
+        "python": sys.version.split()[0],
+        "machine": platform.machine(),
+    }
     path = Path(__file__).with_name("results") / f"{name}.json"
     path.parent.mkdir(exist_ok=True)
     path.write_text(json.dumps(out, indent=2) + "\n")

@@ -50,8 +50,13 @@ def main() -> int:
     p_rate = _rate(pend, 20000, np.zeros(1, np.float32))
     r_rate = _rate(ride, 10000, np.zeros(2, np.float32))
     rows.append({"case": "Pendulum-v1 (gym.make)", "steps_per_s": p_rate})
-    rows.append({"case": "seakeep/TrimTab-v0 (gym.make)", "steps_per_s": r_rate, "vs_pendulum_cost": p_rate / r_rate})
-    pu, ru = _rate(pend.unwrapped, 20000, np.zeros(1, np.float32)), _rate(ride.unwrapped, 10000, np.zeros(2, np.float32))
+    rows.append(
+        {"case": "seakeep/TrimTab-v0 (gym.make)", "steps_per_s": r_rate, "vs_pendulum_cost": p_rate / r_rate}
+    )
+    pu, ru = (
+        _rate(pend.unwrapped, 20000, np.zeros(1, np.float32)),
+        _rate(ride.unwrapped, 10000, np.zeros(2, np.float32)),
+    )
     rows.append({"case": "Pendulum-v1 (unwrapped)", "steps_per_s": pu})
     rows.append({"case": "seakeep/TrimTab-v0 (unwrapped)", "steps_per_s": ru, "vs_pendulum_cost": pu / ru})
 
@@ -73,7 +78,12 @@ def main() -> int:
     t0 = time.perf_counter()
     for _ in range(2000):
         sync.step(sa)
-    rows.append({"case": "Pendulum-v1 SyncVectorEnv, 16 envs (env-steps)", "steps_per_s": 16 * 2000 / (time.perf_counter() - t0)})
+    rows.append(
+        {
+            "case": "Pendulum-v1 SyncVectorEnv, 16 envs (env-steps)",
+            "steps_per_s": 16 * 2000 / (time.perf_counter() - t0),
+        }
+    )
 
     env = TrimTabEnv()
     ctl = MPC(env.core.vessel, horizon=50)
@@ -81,19 +91,29 @@ def main() -> int:
     for _ in range(600):
         obs, *_ = env.step(ctl(obs))
     st = np.array(ctl.solve_times) * 1e3
-    mpc = {"median_ms": float(np.median(st)), "p99_ms": float(np.percentile(st, 99)), "max_ms": float(st.max()),
-           "states": int(ctl.plant[0].shape[0] + 8), "horizon": 50}
+    mpc = {
+        "median_ms": float(np.median(st)),
+        "p99_ms": float(np.percentile(st, 99)),
+        "max_ms": float(st.max()),
+        "states": int(ctl.plant.a.shape[0] + 8),
+        "horizon": 50,
+    }
 
     print(f"{'case':<50} {'steps/s':>10} {'cost vs Pendulum':>17}")
     for r in rows:
         extra = f"{r['vs_pendulum_cost']:.2f}x" if "vs_pendulum_cost" in r else ""
         print(f"{r['case']:<50} {r['steps_per_s']:>10.0f} {extra:>17}")
-    print(f"MPC (horizon 50, {ctl._a_con.shape[1]} decision variables, DAQP): median {mpc['median_ms']:.2f} ms, "
-          f"p99 {mpc['p99_ms']:.2f} ms, max {mpc['max_ms']:.2f} ms per step (control step 50 ms)")
+    print(
+        f"MPC (horizon 50, {ctl.n_decision} decision variables, DAQP): median {mpc['median_ms']:.2f} ms, "
+        f"p99 {mpc['p99_ms']:.2f} ms, max {mpc['max_ms']:.2f} ms per step (control step 50 ms)"
+    )
     sys.path.insert(0, str(Path(__file__).resolve().parent))
     from _report import write
 
-    write("envs", {"rows": rows, "mpc": mpc, "targets": {"single_vs_pendulum": 3.0, "vector_env_steps_per_s": 100000}})
+    write(
+        "envs",
+        {"rows": rows, "mpc": mpc, "targets": {"single_vs_pendulum": 3.0, "vector_env_steps_per_s": 100000}},
+    )
     return 0
 
 

@@ -37,7 +37,9 @@ def main() -> int:
     rows = []
     for theory in ("2.5d-linear", "stf"):
         best, med = _best(lambda: solve(hull, forward_speed=u, omega=omega, theory=theory))
-        rows.append({"theory": theory, "best_s": best, "median_s": med, "frequencies": 40, "stations": 60, "dofs": 5})
+        rows.append(
+            {"theory": theory, "best_s": best, "median_s": med, "frequencies": 40, "stations": 60, "dofs": 5}
+        )
     from seakeep.hydro import solve_steady
 
     hull41 = Hull.default(n_stations=41)
@@ -47,14 +49,26 @@ def main() -> int:
     ratio = rows[0]["best_s"] / rows[1]["best_s"]
     print(f"{'theory':<12} {'best [s]':>9} {'median [s]':>11}  case")
     for r in rows:
-        print(f"{r['theory']:<12} {r['best_s']:>9.3f} {r['median_s']:>11.3f}  default vessel Fn 0.57, 40 w, 5 DOFs, 60 stations")
-    print(f"{'steady':<12} {steady['best_s']:>9.3f} {steady['median_s']:>11.3f}  default vessel Fn 1.14, trim 1.62 deg, 41 stations")
+        print(
+            f"{r['theory']:<12} {r['best_s']:>9.3f} {r['median_s']:>11.3f}  "
+            "default vessel Fn 0.57, 40 w, 5 DOFs, 60 stations"
+        )
+    print(
+        f"{'steady':<12} {steady['best_s']:>9.3f} {steady['median_s']:>11.3f}  "
+        "default vessel Fn 1.14, trim 1.62 deg, 41 stations"
+    )
     print(f"2.5D / STF time: {ratio:.2f} (target < 3); 2.5D radiation and steady flow targets < 1 s")
     sys.path.insert(0, str(Path(__file__).parent))
     from _report import write
 
-    write("hydro_2p5d", {"targets": {"2.5d_s": 1.0, "steady_s": 1.0, "ratio_to_stf": 3.0}, "ratio_to_stf": ratio,
-                        "results": rows + [steady]})
+    write(
+        "hydro_2p5d",
+        {
+            "targets": {"2.5d_s": 1.0, "steady_s": 1.0, "ratio_to_stf": 3.0},
+            "ratio_to_stf": ratio,
+            "results": rows + [steady],
+        },
+    )
     return 0
 
 

@@ -28,17 +28,38 @@ def main() -> int:
     headings = [math.pi, 0.75 * math.pi, 0.5 * math.pi]
     rows = []
     for theory in ("stf", "strip"):
-        solve(hull, forward_speed=u, omega=omega, wave_omega=wave_omega, wave_direction=headings, theory=theory)
+        solve(
+            hull, forward_speed=u, omega=omega, wave_omega=wave_omega, wave_direction=headings, theory=theory
+        )
         times = []
         for _ in range(5):
             t0 = time.perf_counter()
-            solve(hull, forward_speed=u, omega=omega, wave_omega=wave_omega, wave_direction=headings, theory=theory)
+            solve(
+                hull,
+                forward_speed=u,
+                omega=omega,
+                wave_omega=wave_omega,
+                wave_direction=headings,
+                theory=theory,
+            )
             times.append(time.perf_counter() - t0)
-        rows.append({"theory": theory, "best_s": min(times), "median_s": float(np.median(times)),
-                     "frequencies": len(omega), "headings": len(headings), "stations": 30, "dofs": 5})
+        rows.append(
+            {
+                "theory": theory,
+                "best_s": min(times),
+                "median_s": float(np.median(times)),
+                "frequencies": len(omega),
+                "headings": len(headings),
+                "stations": 30,
+                "dofs": 5,
+            }
+        )
     print(f"{'theory':<8} {'best [s]':>9} {'median [s]':>11}  case")
     for r in rows:
-        print(f"{r['theory']:<8} {r['best_s']:>9.3f} {r['median_s']:>11.3f}  default vessel, 40 w, 5 DOFs, 3 headings, 30 stations")
+        print(
+            f"{r['theory']:<8} {r['best_s']:>9.3f} {r['median_s']:>11.3f}  "
+            "default vessel, 40 w, 5 DOFs, 3 headings, 30 stations"
+        )
     sys.path.insert(0, str(Path(__file__).parent))
     from _report import write
 

@@ -16,10 +16,9 @@ One core: ``OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 python3 bench/logging_speed
 
 from __future__ import annotations
 
+import math
 import os
 import sys
-
-import math
 import tempfile
 import time
 from pathlib import Path
@@ -38,11 +37,22 @@ def main() -> int:
     folder = Path(tempfile.mkdtemp())
 
     def run(controlled, sinks):
-        recs = {"none": [], "mcap": [McapRecorder(folder / "r.mcap")], "rrd": [RerunRecorder(folder / "r.rrd")],
-                "both": [McapRecorder(folder / "r.mcap"), RerunRecorder(folder / "r.rrd")]}[sinks]
+        recs = {
+            "none": [],
+            "mcap": [McapRecorder(folder / "r.mcap")],
+            "rrd": [RerunRecorder(folder / "r.rrd")],
+            "both": [McapRecorder(folder / "r.mcap"), RerunRecorder(folder / "r.rrd")],
+        }[sinks]
         t0 = time.perf_counter()
-        simulate(v, sea, duration=600.0, dt=0.01, seed=1, controller=(lambda s: tabs) if controlled else None,
-                 recorders=recs)
+        simulate(
+            v,
+            sea,
+            duration=600.0,
+            dt=0.01,
+            seed=1,
+            controller=(lambda s: tabs) if controlled else None,
+            recorders=recs,
+        )
         return time.perf_counter() - t0
 
     run(False, "both")  # warm-up: imports, caches
@@ -51,16 +61,30 @@ def main() -> int:
         base = min(run(controlled, "none") for _ in range(3))
         for sinks in ("mcap", "rrd", "both"):
             wall = min(run(controlled, sinks) for _ in range(3))
-            rows.append({"mode": "controlled" if controlled else "open loop", "sinks": sinks, "run_s": base,
-                         "logged_s": wall, "overhead": (wall - base) / base})
-    sizes = {"mcap_MB": (folder / "r.mcap").stat().st_size / 1e6, "rrd_MB": (folder / "r.rrd").stat().st_size / 1e6}
+            rows.append(
+                {
+                    "mode": "controlled" if controlled else "open loop",
+                    "sinks": sinks,
+                    "run_s": base,
+                    "logged_s": wall,
+                    "overhead": (wall - base) / base,
+                }
+            )
+    sizes = {
+        "mcap_MB": (folder / "r.mcap").stat().st_size / 1e6,
+        "rrd_MB": (folder / "r.rrd").stat().st_size / 1e6,
+    }
     print(f"{'mode':<11} {'sinks':<5} {'run [s]':>8} {'logged [s]':>10} {'added':>7}")
     for r in rows:
-        print(f"{r['mode']:<11} {r['sinks']:<5} {r['run_s']:>8.3f} {r['logged_s']:>10.3f} {r['overhead']:>7.0%}")
+        print(
+            f"{r['mode']:<11} {r['sinks']:<5} {r['run_s']:>8.3f} {r['logged_s']:>10.3f} {r['overhead']:>7.0%}"
+        )
     both = {r["mode"]: r["overhead"] for r in rows if r["sinks"] == "both"}
-    print(f"600 s at 100 Hz, both sinks: +{both['controlled']:.0%} on a controlled run (target < 50 %), "
-          f"+{both['open loop']:.0%} on the open-loop fast path; files {sizes['mcap_MB']:.1f} MB MCAP, "
-          f"{sizes['rrd_MB']:.1f} MB rrd")
+    print(
+        f"600 s at 100 Hz, both sinks: +{both['controlled']:.0%} on a controlled run (target < 50 %), "
+        f"+{both['open loop']:.0%} on the open-loop fast path; files {sizes['mcap_MB']:.1f} MB MCAP, "
+        f"{sizes['rrd_MB']:.1f} MB rrd"
+    )
     sys.path.insert(0, str(Path(__file__).resolve().parent))
     from _report import write
 

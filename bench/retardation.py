@@ -20,15 +20,14 @@ import time
 from pathlib import Path
 
 import numpy as np
+from scipy.linalg import expm
+from scipy.signal import StateSpace, lsim
+
+from seakeep.hydro import Hull, solve
+from seakeep.retardation import fit_radiation
 
 
 def main() -> int:
-    from scipy.linalg import expm
-    from scipy.signal import StateSpace, lsim
-
-    from seakeep.hydro import Hull, solve
-    from seakeep.retardation import fit_radiation
-
     hull = Hull.default()
     u = 0.57 * math.sqrt(9.81 * hull.length)
     ds = solve(hull, forward_speed=u, omega=np.geomspace(1.0, 30.0, 40), theory="stf")
@@ -57,10 +56,10 @@ def main() -> int:
     ns = mem.order
     big = np.zeros((ns + 2 * n, ns + 2 * n))
     big[:ns, :ns] = mem.A * dt
-    big[:ns, ns:ns + n] = mem.B * dt
-    big[ns:ns + n, ns + n:] = np.eye(n)
+    big[:ns, ns : ns + n] = mem.B * dt
+    big[ns : ns + n, ns + n :] = np.eye(n)
     e = expm(big)
-    phi, g0, g1 = e[:ns, :ns], e[:ns, ns:ns + n], e[:ns, ns + n:]
+    phi, g0, g1 = e[:ns, :ns], e[:ns, ns : ns + n], e[:ns, ns + n :]
     gam0, gam1 = g0 - g1, g1
     x = np.zeros(ns)
     y_ss = np.zeros((nt, n))
@@ -106,23 +105,40 @@ def main() -> int:
         if err <= 0.01:
             break
     cv_s = conv_rows[-1]["seconds_600s_est"]
-    err_cv = conv_rows[-1]["error"]
     scale = np.abs(y_ref).max()
     err_ss = float(np.abs(y_ss - y_ref).max() / scale)
     rows = [
-        {"case": "fit 5-DOF default vessel (40 frequencies)", "seconds": fit_s, "order": model.report.order,
-         "poles": model.report.n_poles},
-        {"case": f"memory 600 s, state space ({ns} states), step {dt} s", "seconds": ss_s,
-         "per_step_us": 1e6 * ss_s / nt, "max_error": err_ss},
-    ] + [{"case": f"memory 600 s, direct convolution, step {r['step_s']} s (estimated from 60 s)",
-          "seconds": r["seconds_600s_est"], "max_error": r["error"]} for r in conv_rows]
+        {
+            "case": "fit 5-DOF default vessel (40 frequencies)",
+            "seconds": fit_s,
+            "order": model.report.order,
+            "poles": model.report.n_poles,
+        },
+        {
+            "case": f"memory 600 s, state space ({ns} states), step {dt} s",
+            "seconds": ss_s,
+            "per_step_us": 1e6 * ss_s / nt,
+            "max_error": err_ss,
+        },
+    ] + [
+        {
+            "case": f"memory 600 s, direct convolution, step {r['step_s']} s (estimated from 60 s)",
+            "seconds": r["seconds_600s_est"],
+            "max_error": r["error"],
+        }
+        for r in conv_rows
+    ]
     speedup = cv_s / ss_s
     print(f"{'case':<64} {'time [s]':>9} {'per step [us]':>14} {'max error':>10}")
     for r in rows:
-        print(f"{r['case']:<64} {r['seconds']:>9.3f} {r.get('per_step_us', float('nan')):>14.1f} "
-              f"{r.get('max_error', float('nan')):>10.2e}")
-    print(f"at 1 % accuracy the state-space memory is {speedup:.0f}x cheaper than the convolution (target >= 20x); "
-          f"fit {fit_s:.2f} s (target < 2 s)")
+        print(
+            f"{r['case']:<64} {r['seconds']:>9.3f} {r.get('per_step_us', float('nan')):>14.1f} "
+            f"{r.get('max_error', float('nan')):>10.2e}"
+        )
+    print(
+        f"at 1 % accuracy the state-space memory is {speedup:.0f}x cheaper than the convolution "
+        f"(target >= 20x); fit {fit_s:.2f} s (target < 2 s)"
+    )
     sys.path.insert(0, str(Path(__file__).resolve().parent))
     from _report import write
 

@@ -20,8 +20,6 @@ import sys
 import time
 from pathlib import Path
 
-import numpy as np
-
 
 def main() -> int:
     from seakeep.sim import Sea, Simulator, default_vessel, simulate, simulate_many
@@ -58,34 +56,64 @@ def main() -> int:
     simulate_many(v, sea, seeds=list(range(runs)), duration=dur, dt=dt, n_components=200)
     batch_per_run = (time.perf_counter() - t0) / runs
     t0 = time.perf_counter()
-    simulate_many(v, sea, seeds=list(range(runs)), duration=dur, dt=dt, n_components=200, batch=256,
-                  common_frequencies=True)
+    simulate_many(
+        v,
+        sea,
+        seeds=list(range(runs)),
+        duration=dur,
+        dt=dt,
+        n_components=200,
+        batch=256,
+        common_frequencies=True,
+    )
     common_per_run = (time.perf_counter() - t0) / runs
     single_per_run = step_s * dur / dt  # the step API, timed above, for one 60 s run
     rows = [
         {"case": "simulate, open loop, 600 s", "wall_s": open_s, "realtime_factor": 600.0 / open_s},
-        {"case": f"same, STF radiation ({v_stf.radiation.memory.order} memory states, 2.5D "
-                 f"{v.radiation.memory.order})", "wall_s": open_stf, "realtime_factor": 600.0 / open_stf},
+        {
+            "case": f"same, STF radiation ({v_stf.radiation.memory.order} memory states, 2.5D "
+            f"{v.radiation.memory.order})",
+            "wall_s": open_stf,
+            "realtime_factor": 600.0 / open_stf,
+        },
         {"case": "Simulator.step (per step)", "wall_s": step_s, "realtime_factor": dt / step_s},
-        {"case": f"simulate_many, {runs} runs of {dur:g} s (per run)", "wall_s": batch_per_run,
-         "realtime_factor": dur / batch_per_run},
-        {"case": f"simulate_many, common frequencies, {runs} runs (per run)", "wall_s": common_per_run,
-         "realtime_factor": dur / common_per_run},
-        {"case": f"single runs through the step API, {dur:g} s (per run)", "wall_s": single_per_run,
-         "realtime_factor": dur / single_per_run},
+        {
+            "case": f"simulate_many, {runs} runs of {dur:g} s (per run)",
+            "wall_s": batch_per_run,
+            "realtime_factor": dur / batch_per_run,
+        },
+        {
+            "case": f"simulate_many, common frequencies, {runs} runs (per run)",
+            "wall_s": common_per_run,
+            "realtime_factor": dur / common_per_run,
+        },
+        {
+            "case": f"single runs through the step API, {dur:g} s (per run)",
+            "wall_s": single_per_run,
+            "realtime_factor": dur / single_per_run,
+        },
     ]
     print(f"{'case':<58} {'wall [s]':>10} {'sim/wall':>10}")
     for r in rows:
         print(f"{r['case']:<58} {r['wall_s']:>10.4g} {r['realtime_factor']:>10.0f}")
     speedup = single_per_run / batch_per_run
     speedup_common = single_per_run / common_per_run
-    print(f"open loop {600.0 / open_s:.0f}x real time (target >= 1000); batch {speedup:.0f}x faster per run than "
-          f"single step-API runs, {speedup_common:.0f}x with common frequencies (target >= 50)")
+    print(
+        f"open loop {600.0 / open_s:.0f}x real time (target >= 1000); batch {speedup:.0f}x faster per run "
+        f"than single step-API runs, {speedup_common:.0f}x with common frequencies (target >= 50)"
+    )
     sys.path.insert(0, str(Path(__file__).resolve().parent))
     from _report import write
 
-    write("sim", {"rows": rows, "batch_speedup": speedup, "batch_speedup_common_frequencies": speedup_common,
-                  "targets": {"realtime": 1000, "batch_speedup": 50}})
+    write(
+        "sim",
+        {
+            "rows": rows,
+            "batch_speedup": speedup,
+            "batch_speedup_common_frequencies": speedup_common,
+            "targets": {"realtime": 1000, "batch_speedup": 50},
+        },
+    )
     return 0
 
 

@@ -21,5 +21,9 @@ __all__ = ["TrimTabEnv", "TrimTabVectorEnv"]
 MAX_EPISODE_STEPS = 2400
 
 if "seakeep/TrimTab-v0" not in gym.registry:
-    gym.register(id="seakeep/TrimTab-v0", entry_point="seakeep.envs.trimtab:TrimTabEnv",
-                 vector_entry_point="seakeep.envs.vector:TrimTabVectorEnv", max_episode_steps=MAX_EPISODE_STEPS)
+    gym.register(
+        id="seakeep/TrimTab-v0",
+        entry_point="seakeep.envs.trimtab:TrimTabEnv",
+        vector_entry_point="seakeep.envs.vector:TrimTabVectorEnv",
+        max_episode_steps=MAX_EPISODE_STEPS,
+    )

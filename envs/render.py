@@ -38,12 +38,20 @@ def side_view(core, i: int, *, width: int = 640, height: int = 320) -> np.ndarra
             d = float(s.act[i, k]) * 10
             x0 = tabs.x_transom
             z0 = heave + keel[0] - x0 * math.sin(pitch)
-            ax.plot([x0, x0 - 4 * tabs.chord * math.cos(d)], [z0, z0 - 4 * tabs.chord * math.sin(d)], color=colour, lw=3)
+            ax.plot(
+                [x0, x0 - 4 * tabs.chord * math.cos(d)],
+                [z0, z0 - 4 * tabs.chord * math.sin(d)],
+                color=colour,
+                lw=3,
+            )
     ax.set_xlim(x[0], x[-1])
     ax.set_ylim(-6.0, 6.0)
     ax.set_aspect("equal")
-    ax.set_title(f"t = {s.time[i]:.2f} s  heave {heave:+.2f} m  pitch {math.degrees(pitch):+.1f}°  "
-                 f"tabs {math.degrees(s.act[i, 0]):.1f}° / {math.degrees(s.act[i, 1]):.1f}°", fontsize=9)
+    ax.set_title(
+        f"t = {s.time[i]:.2f} s  heave {heave:+.2f} m  pitch {math.degrees(pitch):+.1f}°  "
+        f"tabs {math.degrees(s.act[i, 0]):.1f}° / {math.degrees(s.act[i, 1]):.1f}°",
+        fontsize=9,
+    )
     ax.set_xlabel("x [m]", fontsize=8)
     canvas.draw()
     return np.asarray(canvas.buffer_rgba())[..., :3].copy()

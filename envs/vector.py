@@ -13,7 +13,8 @@ from gymnasium.utils import seeding
 from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
-from seakeep.envs.trimtab import RideCore, TrimTabEnv
+from seakeep.envs.core import RideCore
+from seakeep.envs.trimtab import TrimTabEnv
 from seakeep.errors import InputError
 
 __all__ = ["TrimTabVectorEnv"]
@@ -54,7 +55,11 @@ class TrimTabVectorEnv(VectorEnv):
 
     def reset(self, *, seed=None, options=None):
         if seed is not None:
-            seeds = [seed + i for i in range(self.num_envs)] if isinstance(seed, (int, np.integer)) else list(seed)
+            seeds = (
+                [seed + i for i in range(self.num_envs)]
+                if isinstance(seed, (int, np.integer))
+                else list(seed)
+            )
             if len(seeds) != self.num_envs:
                 raise InputError(f"{len(seeds)} seeds for {self.num_envs} envs.")
             self._rngs = [seeding.np_random(None if s is None else int(s))[0] for s in seeds]
@@ -87,7 +92,7 @@ class TrimTabVectorEnv(VectorEnv):
             out[f"_{k}"] = np.ones(self.num_envs, bool)
         msi = np.zeros(self.num_envs) if (first or terms is None) else np.asarray(terms["msi"], float)
         out["msi"], out["_msi"] = np.where(reset, 0.0, msi), np.ones(self.num_envs, bool)
-        for k in ([] if terms is None else ["accel_term", "rate_term", "a_w"]):
+        for k in [] if terms is None else ["accel_term", "rate_term", "a_w"]:
             out[k] = np.where(mask, np.asarray(terms[k], float), 0.0)
             out[f"_{k}"] = mask.copy()
         return out

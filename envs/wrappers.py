@@ -2,9 +2,13 @@
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
+from types import SimpleNamespace
 
 import gymnasium as gym
+
+from seakeep.sim import McapRecorder, RerunRecorder, Sea, StepLog
 
 __all__ = ["RerunLogging"]
 
@@ -26,24 +30,33 @@ class RerunLogging(gym.Wrapper):
         self._log = None
 
     def _open(self):
-        from seakeep.sim import McapRecorder, RerunRecorder, Sea, StepLog
-
         self.episode += 1
         core = self.env.unwrapped.core
         stem = self.folder / f"episode_{self.episode:04d}"
-        recs = [RerunRecorder(stem.with_suffix(".rrd"))] + ([McapRecorder(stem.with_suffix(".mcap"))] if self.mcap else [])
+        recs = [RerunRecorder(stem.with_suffix(".rrd"))] + (
+            [McapRecorder(stem.with_suffix(".mcap"))] if self.mcap else []
+        )
         sea = core.seas[0]
-        import math
-
-        self._log = StepLog(_SimView(core), recs, points={"bow": core.bow, "passenger": core.passenger},
-                            sea=Sea.jonswap(hs=sea["hs"], tp=sea["tp"], direction=math.radians(sea["heading"])),
-                            n_components=core.n_components, reward_terms=self.TERMS)
+        self._log = StepLog(
+            _SimView(core),
+            recs,
+            points={"bow": core.bow, "passenger": core.passenger},
+            sea=Sea.jonswap(hs=sea["hs"], tp=sea["tp"], direction=math.radians(sea["heading"])),
+            n_components=core.n_components,
+            reward_terms=self.TERMS,
+        )
 
     def _add(self, action, reward=None, info=None):
         core = self.env.unwrapped.core
         s = core.sim
-        state = {"time": float(s.time[0]), "position": s.position[0].copy(), "velocity": s.velocity[0].copy(),
-                 "acceleration": s.acceleration[0].copy(), "force": s.force[0].copy(), "actuators": [s.act[0].copy()]}
+        state = {
+            "time": float(s.time[0]),
+            "position": s.position[0].copy(),
+            "velocity": s.velocity[0].copy(),
+            "acceleration": s.acceleration[0].copy(),
+            "force": s.force[0].copy(),
+            "actuators": [s.act[0].copy()],
+        }
         cmd = None if action is None else [core.command(action)[0]]
         rew = None if info is None else (reward, info["accel_term"], info["rate_term"])
         self._log.add(state, cmd, rew)
@@ -79,8 +92,6 @@ class _SimView:
     """What StepLog reads of a simulator, from the env's one-copy batch."""
 
     def __init__(self, core):
-        from types import SimpleNamespace
-
         self.vessel = core.vessel
         self.disc = SimpleNamespace(dt=core.dt, n_memory=core.sim.disc.n_memory)
         self.realization = core.realizations[0]

@@ -1,4 +1,18 @@
-"""seakeep.hydro — hull geometry and hydrostatics; the hydrodynamic theories build on it.
+"""seakeep.hydro — hull geometry, hydrostatics and the hydrodynamic theories.
+
+Layout (each sub-package or module builds only on those listed before it):
+
+geometry/
+    The hull (stations of half-sections), form constructors, the offsets file, hydrostatics, mass.
+section2d/
+    The 2D section solver of the strip theories (free-surface Green function, zero speed).
+strip
+    Strip theories: ordinary strip and Salvesen–Tuck–Faltinsen (STF) radiation and excitation.
+twofive/
+    The 2.5D (2D+t) theory of Faltinsen & Zhao (1991): cross-plane solver, grid and integrator,
+    radiation and thin-plate marches, the steady flow, the steady–unsteady interaction terms.
+dataset, solve, rao, michell, causality, plot
+    The hydro dataset, the solver front end, RAOs, Michell's integral, Kramers–Kronig checks, plots.
 
 Public names
 ------------
@@ -9,9 +23,9 @@ MassProperties, default_mass_properties
 hydrostatics, Hydrostatics
     Displacement, centres, waterplane, metacentres and the restoring matrix (paper eq. 2.21).
 solve
-    Added mass, damping, restoring and excitation as a hydro dataset (strip theories: "stf",
-    "strip").
-hydro_dataset, to_netcdf, load, from_capytaine
+    Added mass, damping, restoring and excitation as a hydro dataset ("stf", "strip",
+    "2.5d-linear").
+hydro_dataset, RadiationArrays, ExcitationArrays, SectionArrays, to_netcdf, load, from_capytaine
     The hydro dataset: from arrays, NetCDF round trip, Capytaine import.
 rao, point_motion, point_acceleration
     Frequency-domain RAOs; vertical motion and acceleration at a point.
@@ -21,17 +35,52 @@ michell_resistance, slender_body_resistance
     Michell's thin-ship wave resistance and its slender-body (2.5D) form.
 """
 
-from seakeep.hydro.forms import default_mass_properties
-from seakeep.hydro.hull import Hull, Section, WettedHull, WettedSection
-from seakeep.hydro.hydrostatics import Hydrostatics, hydrostatics
-from seakeep.hydro.mass import MassProperties
-from seakeep.hydro.dataset import from_capytaine, hydro_dataset, load, to_netcdf
+from seakeep.hydro.capytaine import from_capytaine
+from seakeep.hydro.dataset import (
+    ExcitationArrays,
+    RadiationArrays,
+    SectionArrays,
+    hydro_dataset,
+    load,
+    to_netcdf,
+)
+from seakeep.hydro.geometry import (
+    Hull,
+    Hydrostatics,
+    MassProperties,
+    Section,
+    WettedHull,
+    WettedSection,
+    default_mass_properties,
+    hydrostatics,
+)
+from seakeep.hydro.michell import michell_resistance, slender_body_resistance
 from seakeep.hydro.rao import point_acceleration, point_motion, rao
 from seakeep.hydro.solve import solve
-from seakeep.hydro.march import SteadyFlow, solve_steady
-from seakeep.hydro.michell import michell_resistance, slender_body_resistance
+from seakeep.hydro.twofive.steady import SteadyFlow, solve_steady
 
-__all__ = ["Hull", "Section", "WettedHull", "WettedSection", "MassProperties", "Hydrostatics", "hydrostatics",
-           "default_mass_properties", "solve", "hydro_dataset", "to_netcdf", "load", "from_capytaine", "rao",
-           "point_motion", "point_acceleration",
-           "solve_steady", "SteadyFlow", "michell_resistance", "slender_body_resistance"]
+__all__ = [
+    "Hull",
+    "Section",
+    "WettedHull",
+    "WettedSection",
+    "MassProperties",
+    "Hydrostatics",
+    "hydrostatics",
+    "default_mass_properties",
+    "solve",
+    "hydro_dataset",
+    "RadiationArrays",
+    "ExcitationArrays",
+    "SectionArrays",
+    "to_netcdf",
+    "load",
+    "from_capytaine",
+    "rao",
+    "point_motion",
+    "point_acceleration",
+    "solve_steady",
+    "SteadyFlow",
+    "michell_resistance",
+    "slender_body_resistance",
+]

@@ -86,8 +86,13 @@ def kramers_kronig_residual(ds: xr.Dataset) -> xr.DataArray:
     scale = np.maximum(np.abs(a).max(axis=0), 1e-300).reshape(-1)
     res = np.sqrt(((flat - fit) ** 2).mean(axis=0)) / scale
     dims = ("influenced_dof", "radiating_dof")
-    out = xr.DataArray(res.reshape(n, n), dims=dims,
-                       coords={"influenced_dof": ds["influenced_dof"].values,
-                               "radiating_dof": ds["radiating_dof"].values}, name="kramers_kronig_residual")
-    out = out.assign_coords(added_mass_inf=(dims, coef[0].reshape(n, n)), stiffness_inf=(dims, coef[1].reshape(n, n)))
+    out = xr.DataArray(
+        res.reshape(n, n),
+        dims=dims,
+        coords={"influenced_dof": ds["influenced_dof"].values, "radiating_dof": ds["radiating_dof"].values},
+        name="kramers_kronig_residual",
+    )
+    out = out.assign_coords(
+        added_mass_inf=(dims, coef[0].reshape(n, n)), stiffness_inf=(dims, coef[1].reshape(n, n))
+    )
     return out

@@ -32,16 +32,27 @@ variables with an extra ``complex`` dimension (``re``, ``im``), as Capytaine doe
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 import xarray as xr
 
-from seakeep.conventions import DOF_NAMES, dof_indices, encounter_frequency, from_capytaine_phasor
+from seakeep.conventions import DOF_NAMES, dof_indices, encounter_frequency
 from seakeep.errors import DimensionError, InputError
 
-__all__ = ["SCHEMA_VERSION", "FRAME", "PHASOR", "hydro_dataset", "to_netcdf", "load", "from_capytaine",
-           "check_dataset"]
+__all__ = [
+    "SCHEMA_VERSION",
+    "FRAME",
+    "PHASOR",
+    "RadiationArrays",
+    "ExcitationArrays",
+    "SectionArrays",
+    "hydro_dataset",
+    "to_netcdf",
+    "load",
+    "check_dataset",
+]
 
 SCHEMA_VERSION = 1
 FRAME = "seakeep vessel frame: x forward, y to port, z up; origin in the calm-water plane above G"
@@ -55,14 +66,9 @@ def _dofs(dofs) -> list[str]:
     return names
 
 
-def hydro_dataset(*, omega, added_mass, radiation_damping, forward_speed: float = 0.0, dofs=DOF_NAMES,
-                  hydrostatic_stiffness=None, wave_omega=None, wave_direction=None, excitation_force=None,
-                  froude_krylov_force=None, diffraction_force=None, valid=None, theory: str = "user",
-                  rho: float = 1025.0, g: float = 9.81, validity: str = "all frequencies valid",
-                  stiffness_includes_gravity: bool = False, x=None, section_added_mass=None,
-                  section_radiation_damping=None, section_froude_krylov_force=None,
-                  section_diffraction_force=None) -> xr.Dataset:
-    """Build a hydro dataset from arrays (data from another code, or a theory of seakeep).
+@dataclass(frozen=True)
+class RadiationArrays:
+    """Radiation coefficients on an encounter-frequency grid, for :func:`hydro_dataset`.
 
     Parameters
     ----------
@@ -70,28 +76,112 @@ def hydro_dataset(*, omega, added_mass, radiation_damping, forward_speed: float 
         (W,) encounter frequencies [rad/s], strictly increasing.
     added_mass, radiation_damping
         (W, n, n) [influenced, radiating] in SI units of the DOFs.
-    forward_speed
-        U [m/s].
     dofs
         The n DOF names, in the order of the matrix axes.
-    hydrostatic_stiffness
-        (n, n) restoring matrix (default zeros).
-    wave_omega, wave_direction, excitation_force, froude_krylov_force, diffraction_force
-        (Ω,), (D,) and (Ω, D, n) complex excitation per unit wave amplitude (all optional;
-        ``excitation_force`` defaults to FK + diffraction when those are given).
     valid
         (W,) bool validity mask (default all True).
-    theory, validity
-        Labels stored in the attributes.
+    """
+
+    omega: np.ndarray
+    added_mass: np.ndarray
+    radiation_damping: np.ndarray
+    dofs: tuple = DOF_NAMES
+    valid: np.ndarray | None = None
+
+
+@dataclass(frozen=True)
+class ExcitationArrays:
+    """Wave excitation per unit wave amplitude (complex, e^{+iωt}), for :func:`hydro_dataset`.
+
+    ``wave_omega`` (Ω,) [rad/s] and ``wave_direction`` (D,) [rad]; the forces (Ω, D, n).
+    ``excitation_force`` defaults to Froude–Krylov + diffraction when those two are given.
+    """
+
+    wave_omega: np.ndarray
+    wave_direction: np.ndarray
+    excitation_force: np.ndarray | None = None
+    froude_krylov_force: np.ndarray | None = None
+    diffraction_force: np.ndarray | None = None
+
+
+@dataclass(frozen=True)
+class SectionArrays:
+    """Sectional distributions [per metre], for :func:`hydro_dataset`: stations ``x`` (S,) [m],
+    ``added_mass`` and ``radiation_damping`` (S, W, n, n), and optionally the complex wave loads
+    ``froude_krylov_force``, ``diffraction_force`` (S, Ω, D, n)."""
+
+    x: np.ndarray
+    added_mass: np.ndarray
+    radiation_damping: np.ndarray
+    froude_krylov_force: np.ndarray | None = None
+    diffraction_force: np.ndarray | None = None
+
+
+def hydro_dataset(
+    radiation: RadiationArrays,
+    *,
+    hydrostatic_stiffness=None,
+    excitation: ExcitationArrays | None = None,
+    sections: SectionArrays | None = None,
+    forward_speed: float = 0.0,
+    rho: float = 1025.0,
+    g: float = 9.81,
+    theory: str = "user",
+    validity: str = "all frequencies valid",
+    stiffness_includes_gravity: bool = False,
+) -> xr.Dataset:
+    """Build a hydro dataset from arrays (data from another code, or a theory of seakeep).
+
+    Parameters
+    ----------
+    radiation
+        :class:`RadiationArrays`: frequencies, added mass, damping, DOFs, validity mask.
+    hydrostatic_stiffness
+        (n, n) restoring matrix (default zeros).
+    excitation
+        :class:`ExcitationArrays`, optional.
+    sections
+        :class:`SectionArrays`, optional.
+    forward_speed
+        U [m/s].
     rho, g
         Density [kg/m³] and gravity [m/s²].
-    x, section_added_mass, section_radiation_damping
-        Stations (S,) [m] and (S, W, n, n) sectional distributions [per metre].
-    section_froude_krylov_force, section_diffraction_force
-        (S, Ω, D, n) complex sectional wave loads [per metre].
+    theory, validity
+        Labels stored in the attributes.
+    stiffness_includes_gravity
+        Whether the stiffness already holds the mass's gravity terms (then ``rao`` adds none).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> w = np.array([1.0, 2.0, 3.0])
+    >>> a = np.ones((3, 1, 1))
+    >>> ds = hydro_dataset(RadiationArrays(omega=w, added_mass=a, radiation_damping=0.1 * a, dofs=("Heave",)),
+    ...                    forward_speed=3.0)
+    >>> dict(ds.sizes)
+    {'omega': 3, 'influenced_dof': 1, 'radiating_dof': 1}
     """
-    names = _dofs(dofs)
-    n = len(names)
+    names = _dofs(radiation.dofs)
+    w = _check_omega(radiation.omega)
+    ds = _radiation_dataset(radiation, names, w, hydrostatic_stiffness)
+    ds = ds.assign_coords(forward_speed=float(forward_speed), rho=float(rho), g=float(g))
+    ds.attrs.update(
+        theory=theory,
+        frame=FRAME,
+        phasor=PHASOR,
+        schema_version=SCHEMA_VERSION,
+        validity=validity,
+        stiffness_includes_gravity=int(bool(stiffness_includes_gravity)),
+    )
+    ds["omega"].attrs.update(units="rad/s", long_name="encounter frequency")
+    if excitation is not None:
+        ds = _with_excitation(ds, excitation, len(names), forward_speed, g)
+    if sections is not None:
+        ds = _with_sections(ds, sections, w.size, len(names))
+    return ds
+
+
+def _check_omega(omega) -> np.ndarray:
     w = np.asarray(omega, dtype=float)
     if w.ndim != 1 or w.size == 0:
         raise DimensionError(f"omega must be 1-D with at least one frequency; got shape {w.shape}.")
@@ -99,87 +189,99 @@ def hydro_dataset(*, omega, added_mass, radiation_damping, forward_speed: float 
         raise InputError("omega contains NaN or inf; give finite frequencies [rad/s].")
     if w.size > 1 and np.any(np.diff(w) <= 0):
         raise InputError("omega must be strictly increasing (sorted, no duplicates).")
-    am = np.asarray(added_mass, dtype=float)
-    bm = np.asarray(radiation_damping, dtype=float)
+    return w
+
+
+def _radiation_dataset(radiation: RadiationArrays, names, w, hydrostatic_stiffness) -> xr.Dataset:
+    n = len(names)
+    am = np.asarray(radiation.added_mass, dtype=float)
+    bm = np.asarray(radiation.radiation_damping, dtype=float)
     for name, arr in (("added_mass", am), ("radiation_damping", bm)):
         if arr.shape != (w.size, n, n):
-            raise DimensionError(f"{name} has shape {arr.shape}, expected {(w.size, n, n)} "
-                                 f"(omega, influenced_dof, radiating_dof) for dofs {names}.")
+            raise DimensionError(
+                f"{name} has shape {arr.shape}, expected {(w.size, n, n)} "
+                f"(omega, influenced_dof, radiating_dof) for dofs {names}."
+            )
         if not np.all(np.isfinite(arr)):
             raise InputError(f"{name} contains NaN or inf.")
     c = np.zeros((n, n)) if hydrostatic_stiffness is None else np.asarray(hydrostatic_stiffness, dtype=float)
     if c.shape != (n, n):
         raise DimensionError(f"hydrostatic_stiffness has shape {c.shape}, expected {(n, n)}.")
-    mask = np.ones(w.size, dtype=bool) if valid is None else np.asarray(valid, dtype=bool)
+    mask = np.ones(w.size, dtype=bool) if radiation.valid is None else np.asarray(radiation.valid, dtype=bool)
     if mask.shape != w.shape:
         raise DimensionError(f"valid has shape {mask.shape}, expected {w.shape}.")
-    ds = xr.Dataset(
+    return xr.Dataset(
         {
             "added_mass": (("omega", "influenced_dof", "radiating_dof"), am),
             "radiation_damping": (("omega", "influenced_dof", "radiating_dof"), bm),
             "hydrostatic_stiffness": (("influenced_dof", "radiating_dof"), c),
             "valid": (("omega",), mask),
         },
-        coords={
-            "omega": w,
-            "influenced_dof": names,
-            "radiating_dof": names,
-            "forward_speed": float(forward_speed),
-            "rho": float(rho),
-            "g": float(g),
-        },
-        attrs={
-            "theory": theory,
-            "frame": FRAME,
-            "phasor": PHASOR,
-            "schema_version": SCHEMA_VERSION,
-            "validity": validity,
-            "stiffness_includes_gravity": int(bool(stiffness_includes_gravity)),
-        },
+        coords={"omega": w, "influenced_dof": names, "radiating_dof": names},
     )
-    ds["omega"].attrs.update(units="rad/s", long_name="encounter frequency")
-    if any(v is not None for v in (excitation_force, froude_krylov_force, diffraction_force)):
-        if wave_omega is None or wave_direction is None:
-            raise InputError("excitation needs wave_omega and wave_direction.")
-        w0 = np.atleast_1d(np.asarray(wave_omega, dtype=float))
-        beta = np.atleast_1d(np.asarray(wave_direction, dtype=float))
-        shape = (w0.size, beta.size, n)
-        parts = {}
-        for name, arr in (("Froude_Krylov_force", froude_krylov_force), ("diffraction_force", diffraction_force),
-                          ("excitation_force", excitation_force)):
-            if arr is None:
-                continue
-            arr = np.asarray(arr, dtype=complex)
-            if arr.shape != shape:
-                raise DimensionError(f"{name} has shape {arr.shape}, expected {shape} (wave_omega, wave_direction, dof).")
-            parts[name] = arr
-        if "excitation_force" not in parts:
-            if "Froude_Krylov_force" not in parts or "diffraction_force" not in parts:
-                raise InputError("give excitation_force, or both froude_krylov_force and diffraction_force.")
-            parts["excitation_force"] = parts["Froude_Krylov_force"] + parts["diffraction_force"]
-        ds = ds.assign_coords(wave_omega=w0, wave_direction=beta)
-        we = encounter_frequency(w0[:, None], forward_speed, beta[None, :], g=g)
-        ds = ds.assign_coords(encounter_omega=(("wave_omega", "wave_direction"), we))
-        for name, arr in parts.items():
-            ds[name] = (("wave_omega", "wave_direction", "influenced_dof"), arr)
-    if section_added_mass is not None or section_radiation_damping is not None:
-        xs = np.asarray(x, dtype=float)
-        for name, arr in (("section_added_mass", section_added_mass),
-                          ("section_radiation_damping", section_radiation_damping)):
-            arr = np.asarray(arr, dtype=float)
-            if arr.shape != (xs.size, w.size, n, n):
-                raise DimensionError(f"{name} has shape {arr.shape}, expected {(xs.size, w.size, n, n)}.")
-            ds[name] = (("x", "omega", "influenced_dof", "radiating_dof"), arr)
-        for name, arr in (("section_Froude_Krylov_force", section_froude_krylov_force),
-                          ("section_diffraction_force", section_diffraction_force)):
-            if arr is None:
-                continue
-            arr = np.asarray(arr, dtype=complex)
-            if "wave_omega" not in ds.coords or arr.shape != (xs.size, ds.sizes["wave_omega"], ds.sizes["wave_direction"], n):
-                raise DimensionError(f"{name} needs the excitation coordinates and shape (x, wave_omega, wave_direction, dof).")
-            ds[name] = (("x", "wave_omega", "wave_direction", "influenced_dof"), arr)
-        ds = ds.assign_coords(x=xs)
-        ds["x"].attrs["units"] = "m"
+
+
+def _with_excitation(
+    ds: xr.Dataset, exc: ExcitationArrays, n: int, forward_speed: float, g: float
+) -> xr.Dataset:
+    w0 = np.atleast_1d(np.asarray(exc.wave_omega, dtype=float))
+    beta = np.atleast_1d(np.asarray(exc.wave_direction, dtype=float))
+    shape = (w0.size, beta.size, n)
+    parts = {}
+    for name, arr in (
+        ("Froude_Krylov_force", exc.froude_krylov_force),
+        ("diffraction_force", exc.diffraction_force),
+        ("excitation_force", exc.excitation_force),
+    ):
+        if arr is None:
+            continue
+        arr = np.asarray(arr, dtype=complex)
+        if arr.shape != shape:
+            raise DimensionError(
+                f"{name} has shape {arr.shape}, expected {shape} (wave_omega, wave_direction, dof)."
+            )
+        parts[name] = arr
+    if "excitation_force" not in parts:
+        if "Froude_Krylov_force" not in parts or "diffraction_force" not in parts:
+            raise InputError("give excitation_force, or both froude_krylov_force and diffraction_force.")
+        parts["excitation_force"] = parts["Froude_Krylov_force"] + parts["diffraction_force"]
+    ds = ds.assign_coords(wave_omega=w0, wave_direction=beta)
+    we = encounter_frequency(w0[:, None], forward_speed, beta[None, :], g=g)
+    ds = ds.assign_coords(encounter_omega=(("wave_omega", "wave_direction"), we))
+    for name, arr in parts.items():
+        ds[name] = (("wave_omega", "wave_direction", "influenced_dof"), arr)
+    return ds
+
+
+def _with_sections(ds: xr.Dataset, sec: SectionArrays, nw: int, n: int) -> xr.Dataset:
+    xs = np.asarray(sec.x, dtype=float)
+    for name, arr in (
+        ("section_added_mass", sec.added_mass),
+        ("section_radiation_damping", sec.radiation_damping),
+    ):
+        arr = np.asarray(arr, dtype=float)
+        if arr.shape != (xs.size, nw, n, n):
+            raise DimensionError(f"{name} has shape {arr.shape}, expected {(xs.size, nw, n, n)}.")
+        ds[name] = (("x", "omega", "influenced_dof", "radiating_dof"), arr)
+    for name, arr in (
+        ("section_Froude_Krylov_force", sec.froude_krylov_force),
+        ("section_diffraction_force", sec.diffraction_force),
+    ):
+        if arr is None:
+            continue
+        arr = np.asarray(arr, dtype=complex)
+        if "wave_omega" not in ds.coords or arr.shape != (
+            xs.size,
+            ds.sizes["wave_omega"],
+            ds.sizes["wave_direction"],
+            n,
+        ):
+            raise DimensionError(
+                f"{name} needs the excitation coordinates and shape (x, wave_omega, wave_direction, dof)."
+            )
+        ds[name] = (("x", "wave_omega", "wave_direction", "influenced_dof"), arr)
+    ds = ds.assign_coords(x=xs)
+    ds["x"].attrs["units"] = "m"
     return ds
 
 
@@ -195,13 +297,17 @@ def check_dataset(ds: xr.Dataset) -> xr.Dataset:
         if name not in ds:
             raise InputError(f"not a seakeep hydro dataset: variable {name!r} is missing.")
         if ds[name].dims != ("omega", "influenced_dof", "radiating_dof"):
-            raise InputError(f"{name} has dims {ds[name].dims}, expected ('omega', 'influenced_dof', 'radiating_dof'); "
-                             "use from_capytaine() for Capytaine data.")
+            raise InputError(
+                f"{name} has dims {ds[name].dims}, expected ('omega', 'influenced_dof', 'radiating_dof'); "
+                "use from_capytaine() for Capytaine data."
+            )
     for c in ("forward_speed", "rho", "g"):
         if c not in ds.coords:
             raise InputError(f"not a seakeep hydro dataset: coordinate {c!r} is missing.")
     if ds.attrs.get("schema_version") != SCHEMA_VERSION:
-        raise InputError(f"schema_version {ds.attrs.get('schema_version')!r}; this seakeep reads {SCHEMA_VERSION}.")
+        raise InputError(
+            f"schema_version {ds.attrs.get('schema_version')!r}; this seakeep reads {SCHEMA_VERSION}."
+        )
     return ds
 
 
@@ -235,43 +341,3 @@ def load(path) -> xr.Dataset:
     if "valid" in ds:
         ds["valid"] = ds["valid"].astype(bool)
     return check_dataset(ds)
-
-
-def from_capytaine(cds: xr.Dataset, *, theory: str = "capytaine") -> xr.Dataset:
-    """Convert a Capytaine dataset (``capytaine.assemble_dataset``) to seakeep's layout.
-
-    Conjugates complex amplitudes (Capytaine's e^{-iωt} → e^{+iωt}), orders the radiation dims
-    by name as (omega, influenced_dof, radiating_dof) and the excitation dims as
-    (wave_omega, wave_direction, influenced_dof), and keeps Capytaine's DOF names when they are
-    seakeep's. Capytaine's frame must already be x forward, y to port, z up (the usual choice);
-    its ``omega`` is the frequency of the radiation problems.
-    """
-    if "added_mass" not in cds or "radiation_damping" not in cds:
-        raise InputError("the Capytaine dataset has no added_mass / radiation_damping (solve radiation problems).")
-    am = cds["added_mass"].transpose("omega", "influenced_dof", "radiating_dof")
-    bm = cds["radiation_damping"].transpose("omega", "influenced_dof", "radiating_dof")
-    dofs = [str(d) for d in am["influenced_dof"].values]
-    if [str(d) for d in am["radiating_dof"].values] != dofs:
-        am = am.sel(radiating_dof=dofs)
-        bm = bm.sel(radiating_dof=dofs)
-    _dofs(dofs)  # names must be seakeep DOF names
-    extra = {}
-    if "excitation_force" in cds or "diffraction_force" in cds:
-        for ours, theirs in (("excitation_force", "excitation_force"), ("froude_krylov_force", "Froude_Krylov_force"),
-                             ("diffraction_force", "diffraction_force")):
-            if theirs in cds:
-                v = cds[theirs].transpose("omega", "wave_direction", "influenced_dof").sel(influenced_dof=dofs)
-                extra[ours] = from_capytaine_phasor(v.values)
-        extra["wave_omega"] = cds["omega"].values
-        extra["wave_direction"] = cds["wave_direction"].values
-    c = None
-    if "hydrostatic_stiffness" in cds:
-        c = cds["hydrostatic_stiffness"].transpose("influenced_dof", "radiating_dof").sel(
-            influenced_dof=dofs, radiating_dof=dofs).values
-    speed = float(cds.coords["forward_speed"].values) if "forward_speed" in cds.coords else 0.0
-    return hydro_dataset(
-        omega=am["omega"].values, added_mass=am.values, radiation_damping=bm.values, dofs=dofs,
-        forward_speed=speed, hydrostatic_stiffness=c, theory=theory,
-        rho=float(cds.coords["rho"].values) if "rho" in cds.coords else 1025.0,
-        g=float(cds.coords["g"].values) if "g" in cds.coords else 9.81, **extra,
-    )

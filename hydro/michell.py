@@ -21,7 +21,7 @@ import numpy as np
 from scipy.interpolate import CubicSpline
 
 from seakeep.errors import InputError
-from seakeep.hydro.hull import Hull
+from seakeep.hydro.geometry.hull import Hull
 
 __all__ = ["michell_resistance", "slender_body_resistance", "wetted_surface"]
 
@@ -74,16 +74,24 @@ def _wave_integral(hull, forward_speed, *, g, nx, nz, n_lambda, kernel):
     total = np.zeros(lam.size)
     chunk = 200
     for i in range(0, lam.size, chunk):
-        lc = lam[i:i + chunk]
+        lc = lam[i : i + chunk]
         ez = np.exp(k0 * lc[:, None] ** 2 * z[None, :])  # (L, nz)
         ex = np.exp(1j * k0 * lc[:, None] * xf[None, :])  # (L, nx)
         inner = np.trapezoid(fx[None, :, :] * ez[:, None, :], z, axis=2)  # (L, nx)
-        total[i:i + chunk] = np.abs(np.trapezoid(inner * ex, xf, axis=1)) ** 2
+        total[i : i + chunk] = np.abs(np.trapezoid(inner * ex, xf, axis=1)) ** 2
     return 4 * g**2 / (math.pi * u**2) * np.trapezoid(total * weight, t)
 
 
-def michell_resistance(hull: Hull, forward_speed: float, *, rho: float = 1025.0, g: float = 9.81, nx: int = 800,
-                       nz: int = 60, n_lambda: int = 4000) -> float:
+def michell_resistance(
+    hull: Hull,
+    forward_speed: float,
+    *,
+    rho: float = 1025.0,
+    g: float = 9.81,
+    nx: int = 800,
+    nz: int = 60,
+    n_lambda: int = 4000,
+) -> float:
     """Michell's wave resistance R_w [N] of ``hull`` at speed U [m/s] (deep water).
 
     Parameters
@@ -100,8 +108,16 @@ def michell_resistance(hull: Hull, forward_speed: float, *, rho: float = 1025.0,
     return rho * _wave_integral(hull, forward_speed, g=g, nx=nx, nz=nz, n_lambda=n_lambda, kernel="michell")
 
 
-def slender_body_resistance(hull: Hull, forward_speed: float, *, rho: float = 1025.0, g: float = 9.81, nx: int = 800,
-                            nz: int = 60, n_lambda: int = 4000) -> float:
+def slender_body_resistance(
+    hull: Hull,
+    forward_speed: float,
+    *,
+    rho: float = 1025.0,
+    g: float = 9.81,
+    nx: int = 800,
+    nz: int = 60,
+    n_lambda: int = 4000,
+) -> float:
     """The thin-ship resistance of the linear 2.5D (2D+t) theory, in closed form [N].
 
     In each cross-plane the thin hull is a line of sources of strength σ = −2U ∂f/∂x (its normal

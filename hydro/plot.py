@@ -1,12 +1,13 @@
-"""Plots of hull geometry: body plan, waterplane and profile (matplotlib, no GUI needed)."""
+"""Plots of a hull (body plan, waterplane, profile) and of a hydro dataset (matplotlib, no GUI needed)."""
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import numpy as np
 
-from seakeep.hydro.hull import Hull
+from seakeep.hydro.geometry import Hull
 
 __all__ = ["plot_hull", "plot_hydro"]
 
@@ -105,8 +106,6 @@ def plot_hydro(ds, path, *, rao=None, title: str | None = None):
     -------
     pathlib.Path
     """
-    import math
-
     import matplotlib
 
     matplotlib.use("Agg")
@@ -116,47 +115,69 @@ def plot_hydro(ds, path, *, rao=None, title: str | None = None):
     has_x = "excitation_force" in ds
     ncols = 2 + int(has_x) + int(rao is not None)
     fig, axes = plt.subplots(1, ncols, figsize=(4.6 * ncols, 4.2), layout="constrained")
-    w = ds["omega"].values
     dofs = [str(d) for d in ds["influenced_dof"].values]
-    units = {"Sway": "kg", "Heave": "kg", "Roll": "kg m²", "Pitch": "kg m²", "Yaw": "kg m²"}
     for ax, var, label in ((axes[0], "added_mass", "added mass"), (axes[1], "radiation_damping", "damping")):
-        for d in dofs:
-            ax.plot(w, ds[var].sel(influenced_dof=d, radiating_dof=d).values, label=f"{d}-{d} [{units[d]}{'' if var == 'added_mass' else '/s'}]")
-        if "Heave" in dofs and "Pitch" in dofs:
-            for a, b, ls in (("Heave", "Pitch", "--"), ("Pitch", "Heave", ":")):
-                ax.plot(w, ds[var].sel(influenced_dof=a, radiating_dof=b).values, "k", ls=ls, lw=1, label=f"{a}-{b}")
-        ax.set_yscale("symlog", linthresh=1e-3 * float(abs(ds[var]).max() or 1.0))
-        ax.set_xlabel("encounter frequency ω [rad/s]")
-        ax.set_title(label)
-        ax.legend(fontsize="x-small")
-    col = 2
+        _plot_radiation(ax, ds, var, label, dofs)
     if has_x:
-        ax = axes[col]
-        col += 1
-        for b in ds["wave_direction"].values:
-            for d in ("Heave", "Pitch"):
-                if d in dofs:
-                    ax.plot(ds["wave_omega"].values, np.abs(ds["excitation_force"].sel(wave_direction=b, influenced_dof=d).values),
-                            label=f"|X_{d}| β={math.degrees(float(b)):.0f}°")
-        ax.set_yscale("log")
-        ax.set_xlabel("wave frequency ω₀ [rad/s]")
-        ax.set_title("excitation per m of wave [N, N m]")
-        ax.legend(fontsize="x-small")
+        _plot_excitation(axes[2], ds, dofs)
     if rao is not None:
-        ax = axes[col]
-        for b in rao["wave_direction"].values:
-            k = rao["wave_omega"].values ** 2 / float(ds.coords["g"])
-            if "Heave" in dofs:
-                ax.plot(rao["wave_omega"].values, np.abs(rao.sel(wave_direction=b, dof="Heave").values),
-                        label=f"heave [m/m] β={math.degrees(float(b)):.0f}°")
-            if "Pitch" in dofs:
-                ax.plot(rao["wave_omega"].values, np.abs(rao.sel(wave_direction=b, dof="Pitch").values) / k, "--",
-                        label=f"pitch / k [rad/rad] β={math.degrees(float(b)):.0f}°")
-        ax.set_xlabel("wave frequency ω₀ [rad/s]")
-        ax.set_title("RAOs")
-        ax.legend(fontsize="x-small")
+        _plot_rao(axes[-1], rao, float(ds.coords["g"]), dofs)
     fig.suptitle(title or f"{ds.attrs.get('theory', '')}, U = {float(ds.coords['forward_speed']):.3g} m/s")
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=110)
     plt.close(fig)
     return path
+
+
+_UNITS = {"Sway": "kg", "Heave": "kg", "Roll": "kg m²", "Pitch": "kg m²", "Yaw": "kg m²"}
+
+
+def _plot_radiation(ax, ds, var: str, label: str, dofs) -> None:
+    w = ds["omega"].values
+    for d in dofs:
+        unit = _UNITS[d] + ("" if var == "added_mass" else "/s")
+        ax.plot(w, ds[var].sel(influenced_dof=d, radiating_dof=d).values, label=f"{d}-{d} [{unit}]")
+    if "Heave" in dofs and "Pitch" in dofs:
+        for a, b, ls in (("Heave", "Pitch", "--"), ("Pitch", "Heave", ":")):
+            ax.plot(
+                w, ds[var].sel(influenced_dof=a, radiating_dof=b).values, "k", ls=ls, lw=1, label=f"{a}-{b}"
+            )
+    ax.set_yscale("symlog", linthresh=1e-3 * float(abs(ds[var]).max() or 1.0))
+    ax.set_xlabel("encounter frequency ω [rad/s]")
+    ax.set_title(label)
+    ax.legend(fontsize="x-small")
+
+
+def _plot_excitation(ax, ds, dofs) -> None:
+    for b in ds["wave_direction"].values:
+        for d in ("Heave", "Pitch"):
+            if d in dofs:
+                ax.plot(
+                    ds["wave_omega"].values,
+                    np.abs(ds["excitation_force"].sel(wave_direction=b, influenced_dof=d).values),
+                    label=f"|X_{d}| β={math.degrees(float(b)):.0f}°",
+                )
+    ax.set_yscale("log")
+    ax.set_xlabel("wave frequency ω₀ [rad/s]")
+    ax.set_title("excitation per m of wave [N, N m]")
+    ax.legend(fontsize="x-small")
+
+
+def _plot_rao(ax, rao, g: float, dofs) -> None:
+    w0 = rao["wave_omega"].values
+    for b in rao["wave_direction"].values:
+        deg = math.degrees(float(b))
+        if "Heave" in dofs:
+            ax.plot(
+                w0, np.abs(rao.sel(wave_direction=b, dof="Heave").values), label=f"heave [m/m] β={deg:.0f}°"
+            )
+        if "Pitch" in dofs:
+            ax.plot(
+                w0,
+                np.abs(rao.sel(wave_direction=b, dof="Pitch").values) / (w0**2 / g),
+                "--",
+                label=f"pitch / k [rad/rad] β={deg:.0f}°",
+            )
+    ax.set_xlabel("wave frequency ω₀ [rad/s]")
+    ax.set_title("RAOs")
+    ax.legend(fontsize="x-small")

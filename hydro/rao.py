@@ -9,12 +9,14 @@ from scipy.interpolate import CubicSpline
 from seakeep.conventions import dof_indices, vertical_arms
 from seakeep.errors import InputError
 from seakeep.hydro.dataset import check_dataset
-from seakeep.hydro.mass import MassProperties
+from seakeep.hydro.geometry.mass import MassProperties
 
 __all__ = ["rao", "point_motion", "point_acceleration"]
 
 
-def rao(ds: xr.Dataset, mass_properties: MassProperties, *, wave_omega=None, wave_direction=None) -> xr.DataArray:
+def rao(
+    ds: xr.Dataset, mass_properties: MassProperties, *, wave_omega=None, wave_direction=None
+) -> xr.DataArray:
     """Complex RAOs: motion per unit wave amplitude, solving per wave frequency and heading
 
         [−ω_e² (M + A(ω_e)) + iω_e B(ω_e) + C] X = F(ω, β),
@@ -60,8 +62,8 @@ def rao(ds: xr.Dataset, mass_properties: MassProperties, *, wave_omega=None, wav
     lo, hi = w[0], w[-1]
     if awe.min() < lo * (1 - 1e-12) or awe.max() > hi * (1 + 1e-12):
         raise InputError(
-            f"encounter frequencies span {awe.min():.4g} .. {awe.max():.4g} rad/s but the radiation data cover "
-            f"{lo:.4g} .. {hi:.4g} rad/s; solve with an omega grid that covers them (no extrapolation)."
+            f"encounter frequencies span {awe.min():.4g} .. {awe.max():.4g} rad/s but the radiation data "
+            f"cover {lo:.4g} .. {hi:.4g} rad/s; solve with an omega grid that covers them (no extrapolation)."
         )
     if w.size < 4:
         raise InputError(f"rao needs the radiation data at >= 4 frequencies to interpolate; got {w.size}.")
@@ -69,12 +71,17 @@ def rao(ds: xr.Dataset, mass_properties: MassProperties, *, wave_omega=None, wav
     b = CubicSpline(w, ds["radiation_damping"].values, axis=0)(awe)
     f = sub["excitation_force"].values
     wee = we[..., None, None]
-    lhs = -wee**2 * (m + a) + 1j * wee * b + c
+    lhs = -(wee**2) * (m + a) + 1j * wee * b + c
     x = np.linalg.solve(lhs, f[..., None])[..., 0]
     return xr.DataArray(
-        x, dims=("wave_omega", "wave_direction", "dof"),
-        coords={"wave_omega": sub["wave_omega"].values, "wave_direction": sub["wave_direction"].values, "dof": dofs,
-                "encounter_omega": (("wave_omega", "wave_direction"), we)},
+        x,
+        dims=("wave_omega", "wave_direction", "dof"),
+        coords={
+            "wave_omega": sub["wave_omega"].values,
+            "wave_direction": sub["wave_direction"].values,
+            "dof": dofs,
+            "encounter_omega": (("wave_omega", "wave_direction"), we),
+        },
         attrs={"units": "m/m for translations, rad/m for rotations", "phasor": ds.attrs.get("phasor", "")},
         name="rao",
     )

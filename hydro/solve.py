@@ -3,17 +3,26 @@
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
+from tqdm.auto import tqdm
 
-from seakeep.conventions import encounter_frequency
+from seakeep.conventions import G, dof_indices, encounter_frequency
 from seakeep.errors import InputError, check_option
-from seakeep.hydro.dataset import hydro_dataset
-from seakeep.hydro.hull import Hull
-from seakeep.hydro.hydrostatics import hydrostatics
+from seakeep.hydro.dataset import ExcitationArrays, RadiationArrays, SectionArrays, hydro_dataset
+from seakeep.hydro.geometry import Hull, hydrostatics
 from seakeep.hydro.strip import DOFS, StripResult, section_solutions, strip_excitation, strip_radiation
+from seakeep.hydro.twofive import (
+    FN_MIN,
+    MarchSettings,
+    froude_validity,
+    march_radiation,
+    radiation_coefficients,
+)
+from seakeep.hydro.twofive.validity import validity
 
-__all__ = ["solve", "THEORIES"]
+__all__ = ["solve", "THEORIES", "radiation_omega_grid"]
 
 #: Theories of :func:`solve`.
 THEORIES = ("stf", "strip", "2.5d-linear")
@@ -30,9 +39,37 @@ def _frequencies(name, values) -> np.ndarray:
     return w
 
 
-def solve(hull: Hull, *, forward_speed: float, omega, wave_omega=None, wave_direction=None, theory: str = "stf",
-          rho: float = 1025.0, g: float = 9.81, dofs=DOFS, keep_sections: bool = False, n_panels: int = 24,
-          progress: bool = False):
+def radiation_omega_grid(
+    wave_omega, wave_direction, forward_speed: float, *, g: float = G, n_min: int = 40
+) -> np.ndarray:
+    """Encounter frequencies [rad/s] for the radiation problems of an excitation grid.
+
+    Log-spaced over the wave frequencies and every |ω_e| of (wave_omega × wave_direction) at the
+    speed U (zero encounter frequencies, a ship riding with a wave, left out), with as many points
+    as the wave grid and at least ``n_min``: the band the RAOs of that grid interpolate A, B in.
+    """
+    w0 = np.atleast_1d(np.asarray(wave_omega, dtype=float))
+    beta = np.atleast_1d(np.asarray(wave_direction, dtype=float))
+    we = np.abs(encounter_frequency(w0[:, None], forward_speed, beta[None, :], g=g))
+    we = we[we > 1e-6]
+    return np.geomspace(min(w0.min(), we.min()), max(w0.max(), we.max()), max(w0.size, n_min))
+
+
+def solve(
+    hull: Hull,
+    *,
+    forward_speed: float,
+    omega,
+    wave_omega=None,
+    wave_direction=None,
+    theory: str = "stf",
+    rho: float = 1025.0,
+    g: float = 9.81,
+    dofs=DOFS,
+    keep_sections: bool = False,
+    n_panels: int = 24,
+    progress: bool = False,
+):
     """Added mass, damping, restoring and wave excitation of ``hull`` at forward speed.
 
     Parameters
@@ -69,7 +106,105 @@ def solve(hull: Hull, *, forward_speed: float, omega, wave_omega=None, wave_dire
     xarray.Dataset
         The hydro dataset (``seakeep.hydro.dataset``); the hydrostatic stiffness is the buoyancy
         part (no mass is known here: ``rao`` adds the gravity terms).
+
+    Examples
+    --------
+    The default vessel at Fn 0.6 in heave and pitch, by STF strip theory and by the 2.5D theory:
+
+    >>> import math
+    >>> from seakeep.hydro import Hull, solve
+    >>> hull = Hull.default(n_stations=21)
+    >>> u = 0.6 * math.sqrt(9.81 * hull.length)
+    >>> ds = solve(hull, forward_speed=u, omega=[8.0, 12.0], dofs=("Heave", "Pitch"))
+    >>> dict(ds.sizes)
+    {'omega': 2, 'influenced_dof': 2, 'radiating_dof': 2}
+    >>> bool((ds.radiation_damping.sel(influenced_dof="Heave", radiating_dof="Heave") > 0).all())
+    True
     """
+    u, dofs, w = _check_inputs(theory, forward_speed, dofs, omega)
+    waves = _waves(wave_omega, wave_direction, u, g)
+    bar = tqdm(total=3 if waves else 2, desc=f"seakeep {theory}", disable=not progress, unit="stage")
+    wet = hull.calm
+    x = wet.x
+    sol = _section_solutions(
+        wet, [w] if theory != "2.5d-linear" else [], waves, rho=rho, g=g, n_panels=n_panels
+    )
+    bar.update()
+    march = (
+        _march(hull, w, u, rho=rho, g=g, dofs=dofs, n_panels=n_panels) if theory == "2.5d-linear" else None
+    )
+    rad = march.strip if march else strip_radiation(x, sol, w, forward_speed=u, theory=theory, dofs=dofs)
+    bar.update()
+    loads = None
+    if waves:
+        loads = strip_excitation(
+            x,
+            sol,
+            waves.omega,
+            waves.direction,
+            forward_speed=u,
+            rho=rho,
+            g=g,
+            dofs=dofs,
+            encounter_omega=waves.encounter,
+        )
+        bar.update()
+    bar.close()
+    idx = list(dof_indices(dofs))
+    ds = hydro_dataset(
+        RadiationArrays(
+            omega=w,
+            added_mass=rad.added_mass,
+            radiation_damping=rad.damping,
+            dofs=dofs,
+            valid=march.valid if march else None,
+        ),
+        hydrostatic_stiffness=hydrostatics(hull, rho=rho, g=g).stiffness[np.ix_(idx, idx)],
+        excitation=_excitation(waves, loads),
+        sections=_sections(rad, loads if theory != "2.5d-linear" else None) if keep_sections else None,
+        forward_speed=u,
+        theory=theory,
+        rho=rho,
+        g=g,
+        validity=_VALIDITY_2P5D
+        if march
+        else f"{_LABELS[theory]}: no validity limit is imposed (strip theories lose "
+        "accuracy at high speed and low frequency)",
+    )
+    if march is None:
+        return ds
+    return ds.assign_attrs(
+        froude_number=march.froude_number,
+        froude_number_valid=int(march.froude_valid),
+        froude_number_min=FN_MIN,
+        froude_number_source="Faltinsen & Zhao (1991) §3: agreement with Michell's integral "
+        "at Fn > ca. 0.5, large disagreement below (transverse waves neglected)",
+    )
+
+
+def _section_solutions(wet, radiation_omega, waves, *, rho, g, n_panels):
+    """The 2D solutions the strip radiation (at ``radiation_omega``) and the excitation (at every
+    |ω_e|) need, or None when neither does (2.5D radiation without excitation)."""
+    need = list(radiation_omega) + ([np.abs(waves.encounter).ravel()] if waves else [])
+    if not need:
+        return None
+    need = np.concatenate(need)
+    contours = [(s.y, s.z - s.waterline_z) for s in wet.sections]
+    return section_solutions(contours, need[need > 1e-6], rho=rho, g=g, n_panels=n_panels)
+
+
+def _excitation(waves, loads) -> ExcitationArrays | None:
+    if loads is None:
+        return None
+    return ExcitationArrays(
+        wave_omega=waves.omega,
+        wave_direction=waves.direction,
+        froude_krylov_force=loads[0],
+        diffraction_force=loads[1],
+    )
+
+
+def _check_inputs(theory, forward_speed, dofs, omega):
     check_option("theory", theory, THEORIES)
     u = float(forward_speed)
     if not (math.isfinite(u) and u >= 0):
@@ -77,83 +212,84 @@ def solve(hull: Hull, *, forward_speed: float, omega, wave_omega=None, wave_dire
     dofs = tuple(dofs)
     for d in dofs:
         check_option("dofs entry", d, DOFS)
-    w = _frequencies("omega", omega)
+    return u, dofs, _frequencies("omega", omega)
+
+
+def _sections(rad: StripResult, loads) -> SectionArrays:
+    """The sectional distributions; the strip theories' wave loads along the hull when given."""
+    return SectionArrays(
+        x=rad.x,
+        added_mass=rad.section_added_mass,
+        radiation_damping=rad.section_damping,
+        froude_krylov_force=None if loads is None else np.moveaxis(loads[2], 2, 0),
+        diffraction_force=None if loads is None else np.moveaxis(loads[3], 2, 0),
+    )
+
+
+_LABELS = {
+    "stf": "strip theory, Salvesen-Tuck-Faltinsen (1970) with transom terms",
+    "strip": "ordinary strip method (Korvin-Kroukovsky & Jacobs 1957)",
+    "2.5d-linear": "linear 2.5D theory",
+}
+_VALIDITY_2P5D = (
+    "linear 2.5D theory (Faltinsen & Zhao 1991): valid where tau = omega U / g > 1/4, "
+    "see 'valid'; excitation from STF strip theory"
+)
+
+
+@dataclass(frozen=True)
+class _Waves:
+    """The excitation's wave frequencies (Ω,) [rad/s], headings (D,) [rad] and signed encounter
+    frequencies (Ω, D) [rad/s]."""
+
+    omega: np.ndarray
+    direction: np.ndarray
+    encounter: np.ndarray
+
+
+def _waves(wave_omega, wave_direction, u, g) -> _Waves | None:
     if (wave_omega is None) != (wave_direction is None):
         raise InputError("give both wave_omega and wave_direction for the excitation, or neither.")
-    freqs = [w]
-    we = None
-    if wave_omega is not None:
-        w0 = _frequencies("wave_omega", wave_omega)
-        beta = np.atleast_1d(np.asarray(wave_direction, dtype=float))
-        if not np.all(np.isfinite(beta)):
-            raise InputError("wave_direction must be finite [rad].")
-        we = encounter_frequency(w0[:, None], u, beta[None, :], g=g)
-        freqs.append(np.abs(we).ravel())
-    from tqdm.auto import tqdm
+    if wave_omega is None:
+        return None
+    w0 = _frequencies("wave_omega", wave_omega)
+    beta = np.atleast_1d(np.asarray(wave_direction, dtype=float))
+    if not np.all(np.isfinite(beta)):
+        raise InputError("wave_direction must be finite [rad].")
+    return _Waves(omega=w0, direction=beta, encounter=encounter_frequency(w0[:, None], u, beta[None, :], g=g))
 
-    bar = tqdm(total=3 if we is not None else 2, desc=f"seakeep {theory}", disable=not progress, unit="stage")
-    wet = hull.calm
-    x = wet.x
-    contours = [(s.y, s.z - s.waterline_z) for s in wet.sections]
-    sol = None
-    if theory != "2.5d-linear" or we is not None:
-        need = np.concatenate(freqs if theory != "2.5d-linear" else freqs[1:])
-        need = need[need > 1e-6]
-        sol = section_solutions(contours, need, rho=rho, g=g, n_panels=n_panels)
-    bar.update()
-    valid = None
-    validity = None
-    froude = None
-    if theory == "2.5d-linear":
-        from seakeep.hydro.march import (MarchSettings, froude_validity, march_radiation, radiation_coefficients,
-                                         validity as _validity)
 
-        valid = _validity(w, u, g)
-        froude = froude_validity(hull, u, g)
-        sym = any(d in dofs for d in ("Heave", "Pitch"))
-        anti = any(d in dofs for d in ("Sway", "Roll", "Yaw"))
-        res = march_radiation(hull, w, forward_speed=u, rho=rho, g=g, settings=MarchSettings(n_body=n_panels),
-                              symmetric=sym, antisymmetric=anti)
-        am, bm, sam, sbm, xs = radiation_coefficients(res, forward_speed=u, dofs=dofs)
-        rad = StripResult(omega=w, x=xs, added_mass=am, damping=bm, section_added_mass=sam, section_damping=sbm)
-        x_sections = xs
-        validity = ("linear 2.5D theory (Faltinsen & Zhao 1991): valid where tau = omega U / g > 1/4, "
-                    "see 'valid'; excitation from STF strip theory")
-    else:
-        rad = strip_radiation(x, sol, w, forward_speed=u, theory=theory, dofs=dofs)
-        x_sections = x
-    bar.update()
-    exc = {}
-    if we is not None:
-        fk, fd, sfk, sfd = strip_excitation(x, sol, w0, beta, forward_speed=u, rho=rho, g=g, dofs=dofs,
-                                            encounter_omega=we)
-        exc = dict(wave_omega=w0, wave_direction=beta, froude_krylov_force=fk, diffraction_force=fd)
-        bar.update()
-    bar.close()
-    from seakeep.conventions import dof_indices
+@dataclass(frozen=True)
+class _March:
+    """The 2.5D radiation of :func:`solve`: coefficients in the strip theories' layout, the τ mask,
+    the Froude number and whether it is in the theory's range."""
 
-    idx = list(dof_indices(dofs))
-    c = hydrostatics(hull, rho=rho, g=g).stiffness[np.ix_(idx, idx)]
-    sections = {}
-    if keep_sections:
-        sections = dict(x=x_sections, section_added_mass=rad.section_added_mass,
-                        section_radiation_damping=rad.section_damping)
-        if we is not None and theory != "2.5d-linear":
-            sections.update(section_froude_krylov_force=np.moveaxis(sfk, 2, 0),
-                            section_diffraction_force=np.moveaxis(sfd, 2, 0))
-    label = {"stf": "strip theory, Salvesen-Tuck-Faltinsen (1970) with transom terms",
-             "strip": "ordinary strip method (Korvin-Kroukovsky & Jacobs 1957)",
-             "2.5d-linear": "linear 2.5D theory"}[theory]
-    ds = hydro_dataset(
-        omega=w, added_mass=rad.added_mass, radiation_damping=rad.damping, forward_speed=u, dofs=dofs,
-        hydrostatic_stiffness=c, theory=theory, rho=rho, g=g, valid=valid,
-        validity=validity or f"{label}: no validity limit is imposed (strip theories lose accuracy at high speed and low frequency)",
-        **exc, **sections,
+    strip: StripResult
+    valid: np.ndarray
+    froude_number: float
+    froude_valid: bool
+
+
+def _march(hull, w, u, *, rho, g, dofs, n_panels) -> _March:
+    valid = validity(w, u, g)
+    fn, fn_ok = froude_validity(hull, u, g)
+    res = march_radiation(
+        hull,
+        w,
+        forward_speed=u,
+        rho=rho,
+        g=g,
+        settings=MarchSettings(n_body=n_panels),
+        symmetric=any(d in dofs for d in ("Heave", "Pitch")),
+        antisymmetric=any(d in dofs for d in ("Sway", "Roll", "Yaw")),
     )
-    if froude is None:
-        return ds
-    from seakeep.hydro.march import FN_MIN
-
-    return ds.assign_attrs(froude_number=froude[0], froude_number_valid=int(froude[1]), froude_number_min=FN_MIN,
-                           froude_number_source="Faltinsen & Zhao (1991) §3: agreement with Michell's integral "
-                                                "at Fn > ca. 0.5, large disagreement below (transverse waves neglected)")
+    rc = radiation_coefficients(res, dofs=dofs)
+    rad = StripResult(
+        omega=w,
+        x=rc.x,
+        added_mass=rc.added_mass,
+        damping=rc.radiation_damping,
+        section_added_mass=rc.section_added_mass,
+        section_damping=rc.section_radiation_damping,
+    )
+    return _March(strip=rad, valid=valid, froude_number=fn, froude_valid=fn_ok)

@@ -37,7 +37,6 @@ d_k'(x) = −ρ ∫ ϕ_k'(ω) ∂φ_I/∂n dl and F^D_k = the STF operator above
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -45,10 +44,19 @@ from scipy.integrate import simpson
 from scipy.interpolate import CubicSpline
 
 from seakeep.errors import InputError, check_option
-from seakeep.hydro.section2d import SectionSolution, solve_sections
+from seakeep.hydro.section2d.solver import SectionSolution, solve_sections
 
-__all__ = ["StripResult", "strip_radiation", "strip_excitation", "section_excitation", "DOFS", "section_solutions",
-           "speed_coupling"]
+__all__ = [
+    "StripResult",
+    "strip_radiation",
+    "strip_excitation",
+    "section_excitation",
+    "DOFS",
+    "section_solutions",
+    "speed_coupling",
+    "row_weights",
+    "assemble",
+]
 
 #: DOFs of the strip theories, in order.
 DOFS = ("Sway", "Heave", "Roll", "Pitch", "Yaw")
@@ -56,8 +64,9 @@ DOFS = ("Sway", "Heave", "Roll", "Pitch", "Yaw")
 _MODE2D = {"Sway": 0, "Heave": 1, "Roll": 2, "Pitch": 1, "Yaw": 0}
 
 
-def _row_weights(dof, x):
-    """w_k(x) and dw_k/dx of the influenced DOF k."""
+def row_weights(dof, x):
+    """w_k(x) and dw_k/dx of the influenced DOF k: the arm that turns a sectional force into
+    the DOF's force or moment (−x for pitch, x for yaw, 1 otherwise; vessel frame)."""
     one, zero = np.ones_like(x), np.zeros_like(x)
     return {"Pitch": (-x, -one), "Yaw": (x, one)}.get(dof, (one, zero))
 
@@ -95,7 +104,9 @@ def speed_coupling(dofs) -> tuple:
     for rot, trans, el, q in (("Pitch", "Heave", 1.0, -1.0), ("Yaw", "Sway", -1.0, 1.0)):
         if rot in dofs:
             if trans not in dofs:
-                raise InputError(f"the speed terms of {rot} act through {trans}; got dofs {dofs}: add {trans!r}.")
+                raise InputError(
+                    f"the speed terms of {rot} act through {trans}; got dofs {dofs}: add {trans!r}."
+                )
             lm[dofs.index(trans), dofs.index(rot)] = el
             qm[dofs.index(rot), dofs.index(trans)] = q
     return lm, qm
@@ -138,7 +149,7 @@ def assemble(sectional, dofs, x, omega, u, *, leading_edge: bool = False):
     t = np.zeros((omega.size, n, n), dtype=complex)
     ts = np.zeros((x.size, omega.size, n, n), dtype=complex)
     for ik, k in enumerate(dofs):
-        w, dw = _row_weights(k, x)
+        w, dw = row_weights(k, x)
         for ij, j in enumerate(dofs):
             got = sectional(k, j)
             if got is None:
@@ -155,12 +166,21 @@ def assemble(sectional, dofs, x, omega, u, *, leading_edge: bool = False):
                 local = local + extra
             ts[:, :, ik, ij] = local.T
     w2 = omega[:, None, None] ** 2
-    return t.real / w2, -t.imag / omega[:, None, None], ts.real / w2[None], -ts.imag / omega[None, :, None, None]
+    return (
+        t.real / w2,
+        -t.imag / omega[:, None, None],
+        ts.real / w2[None],
+        -ts.imag / omega[None, :, None, None],
+    )
 
 
 def _stf_operator(h, w, dw, x, omega, u):
     """iω∫wH dx + U wH|aft − U wH|fwd + U∫w'H dx for H of shape (..., S); ω broadcasts to H[..., 0]."""
-    return 1j * omega * _integral(w * h, x) + u * (w[0] * h[..., 0] - w[-1] * h[..., -1]) + u * _integral(dw * h, x)
+    return (
+        1j * omega * _integral(w * h, x)
+        + u * (w[0] * h[..., 0] - w[-1] * h[..., -1])
+        + u * _integral(dw * h, x)
+    )
 
 
 @dataclass(frozen=True)
@@ -197,9 +217,19 @@ def section_solutions(contours, omega, *, rho, g, n_panels, max_direct: int = 32
         return CubicSpline(lg, a, axis=axis)(lw)
 
     return SectionSolution(
-        omega=w, rho=sol.rho, g=sol.g, y=sol.y, z=sol.z, length=sol.length, normal_y=sol.normal_y,
-        normal_z=sol.normal_z, potential=interp(sol.potential), added_mass=interp(sol.added_mass),
-        damping=interp(sol.damping), far_field=interp(sol.far_field), valid=sol.valid,
+        omega=w,
+        rho=sol.rho,
+        g=sol.g,
+        y=sol.y,
+        z=sol.z,
+        length=sol.length,
+        normal_y=sol.normal_y,
+        normal_z=sol.normal_z,
+        potential=interp(sol.potential),
+        added_mass=interp(sol.added_mass),
+        damping=interp(sol.damping),
+        far_field=interp(sol.far_field),
+        valid=sol.valid,
     )
 
 
@@ -211,8 +241,9 @@ def _at(sol: SectionSolution, omega: np.ndarray, field: str) -> np.ndarray:
     return np.where(neg, np.conj(a), a)
 
 
-def strip_radiation(x, sol: SectionSolution, omega, *, forward_speed: float, theory: str = "stf",
-                    dofs=DOFS) -> StripResult:
+def strip_radiation(
+    x, sol: SectionSolution, omega, *, forward_speed: float, theory: str = "stf", dofs=DOFS
+) -> StripResult:
     """Added mass and damping of a hull from its 2D section solutions.
 
     Parameters
@@ -237,20 +268,25 @@ def strip_radiation(x, sol: SectionSolution, omega, *, forward_speed: float, the
     # 2D h_kj = -a + i b / omega at each station and frequency: (S, W, 3, 3)
     a2 = _at(sol, omega, "added_mass")
     b2 = _at(sol, omega, "damping")
+
     def sectional(k, j):
         v = _column_factor(j, x, omega, u)  # (W, S)
         aa = a2[:, :, _MODE2D[k], _MODE2D[j]].T  # (W, S)
         bb = b2[:, :, _MODE2D[k], _MODE2D[j]].T
         if theory == "stf":
             return v * (-aa + 1j * bb / omega[:, None]), None
-        w, _ = _row_weights(k, x)
+        w, _ = row_weights(k, x)
         return -aa * v, -w * bb * v  # ordinary strip: the damping part without speed terms
 
     am, bm, sam, sbm = assemble(sectional, dofs, x, omega, u)
-    return StripResult(omega=omega, x=x, added_mass=am, damping=bm, section_added_mass=sam, section_damping=sbm)
+    return StripResult(
+        omega=omega, x=x, added_mass=am, damping=bm, section_added_mass=sam, section_damping=sbm
+    )
 
 
-def section_excitation(x, sol: SectionSolution, wave_omega, wave_direction, encounter_omega, *, rho: float, g: float):
+def section_excitation(
+    x, sol: SectionSolution, wave_omega, wave_direction, encounter_omega, *, rho: float, g: float
+):
     """2D wave loads per unit length at each station, per unit wave amplitude, phase at x = 0.
 
     Returns ``froude_krylov`` f_k'(x) = −∫ p_I n_k' dl and ``diffraction_integral``
@@ -273,7 +309,8 @@ def section_excitation(x, sol: SectionSolution, wave_omega, wave_direction, enco
     arg = kk * sb[None, :, None, None] * y[None, None]
     c, s = np.cos(arg), np.sin(arg)
     ph_x = np.exp(-1j * k[:, None, None] * np.cos(beta)[None, :, None] * x[None, None, :])  # (Ω, D, S)
-    # Froude-Krylov: -rho g ∫_full e^{kz} e^{-iky sinβ} n_k dl = -2 rho g ∫_half e^{kz} (C n_sym or -i S n_anti) dl
+    # Froude-Krylov: -rho g ∫_full e^{kz} e^{-iky sinβ} n_k dl
+    #   = -2 rho g ∫_half e^{kz} (C n_sym or -i S n_anti) dl
     fk = np.empty(w0.shape + beta.shape + x.shape + (3,), dtype=complex)
     for m in range(3):
         kern = c if sym[m] else -1j * s
@@ -294,8 +331,18 @@ def section_excitation(x, sol: SectionSolution, wave_omega, wave_direction, enco
     return fk, dif
 
 
-def strip_excitation(x, sol: SectionSolution, wave_omega, wave_direction, *, forward_speed: float,
-                     rho: float, g: float, dofs=DOFS, encounter_omega=None):
+def strip_excitation(
+    x,
+    sol: SectionSolution,
+    wave_omega,
+    wave_direction,
+    *,
+    forward_speed: float,
+    rho: float,
+    g: float,
+    dofs=DOFS,
+    encounter_omega=None,
+):
     """STF wave excitation per unit wave amplitude (e^{+iωt}, phase at the vessel-frame origin).
 
     Parameters
@@ -323,7 +370,11 @@ def strip_excitation(x, sol: SectionSolution, wave_omega, wave_direction, *, for
     beta = np.asarray(wave_direction, dtype=float)
     u = float(forward_speed)
     k = w0 * w0 / g
-    we = w0[:, None] - k[:, None] * u * np.cos(beta)[None, :] if encounter_omega is None else np.asarray(encounter_omega)
+    we = (
+        w0[:, None] - k[:, None] * u * np.cos(beta)[None, :]
+        if encounter_omega is None
+        else np.asarray(encounter_omega)
+    )
     if np.any(np.abs(we) < 1e-6):
         bad = np.argwhere(np.abs(we) < 1e-6)[0]
         raise InputError(
@@ -338,7 +389,7 @@ def strip_excitation(x, sol: SectionSolution, wave_omega, wave_direction, *, for
     sec_fk = np.zeros(w0.shape + beta.shape + x.shape + (nd,), dtype=complex)
     sec_fd = np.zeros_like(sec_fk)
     for jk, dof in enumerate(dofs):
-        w, dw = _row_weights(dof, x)
+        w, dw = row_weights(dof, x)
         m = _MODE2D[dof]
         sec_fk[..., jk] = w * fk[..., m]
         f_fk[..., jk] = _integral(sec_fk[..., jk], x)

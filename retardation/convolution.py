@@ -31,7 +31,9 @@ def convolve_memory(kernel, velocity, dt: float) -> np.ndarray:
     k = np.asarray(kernel, float)
     v = np.asarray(velocity, float)
     if k.ndim != 3 or v.ndim != 2 or k.shape[1] != v.shape[1] or k.shape[2] != v.shape[1]:
-        raise DimensionError(f"kernel (T, n, n) and velocity (N, n) must share n; got {k.shape} and {v.shape}.")
+        raise DimensionError(
+            f"kernel (T, n, n) and velocity (N, n) must share n; got {k.shape} and {v.shape}."
+        )
     if not (dt > 0 and np.isfinite(dt)):
         raise InputError(f"dt must be > 0 s; got {dt!r}.")
     nt = k.shape[0]

@@ -25,11 +25,22 @@ from dataclasses import dataclass
 
 import numpy as np
 import xarray as xr
+from scipy.interpolate import PchipInterpolator
 
 from seakeep.errors import DimensionError, InputError, SeakeepWarning
 from seakeep.hydro.dataset import check_dataset
 
-__all__ = ["RadiationData", "radiation_data", "Asymptotics", "asymptotics", "impulse_response", "cosine_transform"]
+__all__ = [
+    "MIN_FREQUENCIES",
+    "RadiationData",
+    "radiation_data",
+    "Asymptotics",
+    "asymptotics",
+    "impulse_response",
+    "retardation_kernel",
+    "default_time_grid",
+    "cosine_transform",
+]
 
 #: Fewest frequencies a fit accepts.
 MIN_FREQUENCIES = 8
@@ -40,7 +51,7 @@ class RadiationData:
     """Checked radiation data of a hydro dataset: plain arrays, SI, vessel frame.
 
     ``omega`` (W,) [rad/s] increasing; ``added_mass``, ``damping`` (W, n, n); ``valid`` (W,) bool;
-    ``dofs`` the n DOF names; ``forward_speed`` U [m/s].
+    ``dofs`` the n DOF names; ``forward_speed`` U [m/s]; ``rho`` [kg/m³], ``g`` [m/s²].
     """
 
     omega: np.ndarray
@@ -70,37 +81,57 @@ def radiation_data(ds: xr.Dataset) -> RadiationData:
     u = float(ds["forward_speed"].values)
     dofs = tuple(str(d) for d in ds["influenced_dof"].values)
     if tuple(str(d) for d in ds["radiating_dof"].values) != dofs:
-        raise DimensionError(f"influenced_dof {dofs} and radiating_dof {tuple(ds['radiating_dof'].values)} differ; "
-                             "a radiation fit needs the same DOFs on both axes.")
+        raise DimensionError(
+            f"influenced_dof {dofs} and radiating_dof {tuple(ds['radiating_dof'].values)} differ; "
+            "a radiation fit needs the same DOFs on both axes."
+        )
     for name, v in (("omega", w), ("added_mass", a), ("radiation_damping", b)):
         bad = ~np.isfinite(v)
         if bad.any():
-            raise InputError(f"{name} has {int(bad.sum())} NaN or infinite values; remove those frequencies "
-                             "(ds.sel(omega=...)) or recompute them — the fit does not guess.")
+            raise InputError(
+                f"{name} has {int(bad.sum())} NaN or infinite values; remove those frequencies "
+                "(ds.sel(omega=...)) or recompute them — the fit does not guess."
+            )
     if w.size < MIN_FREQUENCIES:
-        raise InputError(f"{w.size} frequencies; a radiation fit needs at least {MIN_FREQUENCIES} spanning the band.")
+        raise InputError(
+            f"{w.size} frequencies; a radiation fit needs at least {MIN_FREQUENCIES} spanning the band."
+        )
     if np.any(w <= 0):
         raise InputError(f"omega must be > 0 rad/s; got a smallest value of {w.min():.6g}.")
     d = np.diff(w)
     if np.any(d <= 0):
         i = int(np.argmax(d <= 0))
         kind = "duplicate" if d[i] == 0 else "unsorted"
-        raise InputError(f"omega must be strictly increasing; got {kind} values {w[i]:.6g}, {w[i + 1]:.6g} rad/s "
-                         f"at positions {i}, {i + 1} (sort with ds.sortby('omega') and drop duplicates).")
+        raise InputError(
+            f"omega must be strictly increasing; got {kind} values {w[i]:.6g}, {w[i + 1]:.6g} rad/s "
+            f"at positions {i}, {i + 1} (sort with ds.sortby('omega') and drop duplicates)."
+        )
     if u == 0.0:
         diag = np.einsum("wii->wi", b)
         neg = diag < -1e-9 * max(float(np.abs(b).max()), 1e-300)
         if neg.any():
             wi, k = np.argwhere(neg)[0]
-            raise InputError(f"negative diagonal damping at U = 0: B[{dofs[k]}, {dofs[k]}] = {diag[wi, k]:.6g} at "
-                             f"omega = {w[wi]:.6g} rad/s ({int(neg.sum())} values); a body at rest radiates energy, so "
-                             "this data is wrong (check the signs and the phasor convention).")
+            raise InputError(
+                f"negative diagonal damping at U = 0: B[{dofs[k]}, {dofs[k]}] = {diag[wi, k]:.6g} at "
+                f"omega = {w[wi]:.6g} rad/s ({int(neg.sum())} values); a body at rest radiates energy, so "
+                "this data is wrong (check the signs and the phasor convention)."
+            )
     valid = np.asarray(ds["valid"].values, dtype=bool) if "valid" in ds else np.ones(w.size, dtype=bool)
     if valid.sum() < MIN_FREQUENCIES:
-        raise InputError(f"only {int(valid.sum())} valid frequencies (the dataset's 'valid' mask); a fit needs "
-                         f"{MIN_FREQUENCIES}. Give more frequencies above the theory's limit.")
-    return RadiationData(omega=w, added_mass=a, damping=b, valid=valid, dofs=dofs, forward_speed=u,
-                         rho=float(ds["rho"].values), g=float(ds["g"].values))
+        raise InputError(
+            f"only {int(valid.sum())} valid frequencies (the dataset's 'valid' mask); a fit needs "
+            f"{MIN_FREQUENCIES}. Give more frequencies above the theory's limit."
+        )
+    return RadiationData(
+        omega=w,
+        added_mass=a,
+        damping=b,
+        valid=valid,
+        dofs=dofs,
+        forward_speed=u,
+        rho=float(ds["rho"].values),
+        g=float(ds["g"].values),
+    )
 
 
 @dataclass(frozen=True)
@@ -165,10 +196,9 @@ def _dense_grid(w, db, power, coef, u, *, per_interval=8, decades=2.0):
     """ω and B − B∞ on a dense grid from 0 to 10^decades · ω_N: PCHIP inside the data, the
     damping taken linearly to 0 at ω = 0 at U = 0 (held at its first value with speed), the
     c/ω^p tail above."""
-    from scipy.interpolate import PchipInterpolator
-
-    inner = np.concatenate([np.linspace(w[i], w[i + 1], per_interval, endpoint=False) for i in range(w.size - 1)]
-                           + [w[-1:]])
+    inner = np.concatenate(
+        [np.linspace(w[i], w[i + 1], per_interval, endpoint=False) for i in range(w.size - 1)] + [w[-1:]]
+    )
     f_in = PchipInterpolator(w, db, axis=0)(inner)
     low = np.linspace(0.0, w[0], 4 * per_interval, endpoint=False)
     t = (low / w[0]).reshape((-1,) + (1,) * (db.ndim - 1))
@@ -219,9 +249,28 @@ def _sine_transform(t, k, w):
     return out
 
 
-def _kernel(data: RadiationData, binf, power, coef, t):
-    w, b = data.omega, data.damping
-    wd, fd = _dense_grid(w, b - binf, power, coef, data.forward_speed)
+def retardation_kernel(data: RadiationData, damping_inf, t) -> np.ndarray:
+    """K(t) = (2/π) ∫₀^∞ [B(ω) − B∞] cos ωt dω of every entry, for a given B∞.
+
+    Parameters
+    ----------
+    data
+        Checked radiation data (:func:`radiation_data`).
+    damping_inf
+        (n, n) B∞ [the damping's units] subtracted from the data's damping.
+    t
+        (T,) times [s] ≥ 0.
+
+    Returns
+    -------
+    numpy.ndarray
+        (T, n, n) K(t). B − B∞ is interpolated by PCHIP inside the data, taken linearly to 0 at
+        ω = 0 at U = 0 (held at its first value with speed) and continued above the last
+        frequency by c/ω^p, p = 2 or 4 from the log-slope of the last valid points.
+    """
+    w, db = data.omega, data.damping - damping_inf
+    power, coef = _tail(w, db, data.valid)
+    wd, fd = _dense_grid(w, db, power, coef, data.forward_speed)
     return cosine_transform(wd, fd, t)
 
 
@@ -242,7 +291,7 @@ def asymptotics(data: RadiationData, *, t=None) -> Asymptotics:
     w, a = data.omega, data.added_mass
     binf, power, coef = _damping_inf_and_tail(w, data.damping, data.valid, data.forward_speed)
     t = default_time_grid(w) if t is None else np.asarray(t, float)
-    k = _kernel(data, binf, power, coef, t)
+    k = retardation_kernel(data, binf, t)
     ainf_w = a + _sine_transform(t, k, w) / w[:, None, None]
     v = data.valid
     n = a.shape[1]
@@ -255,8 +304,14 @@ def asymptotics(data: RadiationData, *, t=None) -> Asymptotics:
         coefs, *_ = np.linalg.lstsq(basis, ainf_w[v].reshape(v.sum(), -1), rcond=None)
         ainf, cinf = coefs[0].reshape(n, n), coefs[1].reshape(n, n)
         spread = np.sqrt(((ainf_w[v].reshape(v.sum(), -1) - basis @ coefs) ** 2).mean(axis=0)).reshape(n, n)
-    return Asymptotics(added_mass_inf=ainf, damping_inf=binf, stiffness_inf=cinf, added_mass_inf_spread=spread,
-                       tail_power=power, tail_coefficient=coef)
+    return Asymptotics(
+        added_mass_inf=ainf,
+        damping_inf=binf,
+        stiffness_inf=cinf,
+        added_mass_inf_spread=spread,
+        tail_power=power,
+        tail_coefficient=coef,
+    )
 
 
 def impulse_response(ds: xr.Dataset, t=None) -> xr.DataArray:
@@ -264,8 +319,8 @@ def impulse_response(ds: xr.Dataset, t=None) -> xr.DataArray:
 
     K(t) = (2/π) ∫₀^∞ [B(ω) − B∞] cos ωt dω, with B∞ from :func:`asymptotics`, B taken to 0 at
     ω = 0 (U = 0) and continued beyond the data by c/ω^p (p = 2 or 4 from the last points), so
-    that truncating the data does not corrupt K(0+). Units: N/m per m/s... i.e. the damping's
-    units per second.
+    that truncating the data does not corrupt K(0+). Units: the damping's per second
+    (N/(m/s)/s for a translation).
 
     Parameters
     ----------
@@ -283,12 +338,19 @@ def impulse_response(ds: xr.Dataset, t=None) -> xr.DataArray:
     t = default_time_grid(data.omega) if t is None else np.asarray(t, dtype=float)
     if t.ndim != 1 or np.any(t < 0) or not np.all(np.isfinite(t)):
         raise InputError("t must be a 1-D array of finite times >= 0 s.")
-    binf, power, coef = _damping_inf_and_tail(data.omega, data.damping, data.valid, data.forward_speed)
+    binf, _, _ = _damping_inf_and_tail(data.omega, data.damping, data.valid, data.forward_speed)
     if not data.valid.all():
-        warnings.warn(f"{int((~data.valid).sum())} frequencies are outside the theory's validity (dataset mask) and "
-                      "enter K(t) as they are (fit_radiation gives them no weight).",
-                      SeakeepWarning, stacklevel=2)
-    k = _kernel(data, binf, power, coef, t)
-    return xr.DataArray(k, dims=("time", "influenced_dof", "radiating_dof"),
-                        coords={"time": t, "influenced_dof": list(data.dofs), "radiating_dof": list(data.dofs)},
-                        name="retardation", attrs={"units": "N/(m/s)/s for translations (SI per DOF)"})
+        warnings.warn(
+            f"{int((~data.valid).sum())} frequencies are outside the theory's validity (dataset mask) and "
+            "enter K(t) as they are (fit_radiation gives them no weight).",
+            SeakeepWarning,
+            stacklevel=2,
+        )
+    k = retardation_kernel(data, binf, t)
+    return xr.DataArray(
+        k,
+        dims=("time", "influenced_dof", "radiating_dof"),
+        coords={"time": t, "influenced_dof": list(data.dofs), "radiating_dof": list(data.dofs)},
+        name="retardation",
+        attrs={"units": "N/(m/s)/s for translations (SI per DOF)"},
+    )

@@ -2,10 +2,13 @@
 
 from __future__ import annotations
 
+import warnings
 from pathlib import Path
 
 import numpy as np
 import xarray as xr
+
+from seakeep.retardation.impulse import default_time_grid, impulse_response
 
 __all__ = ["plot_fit"]
 
@@ -26,12 +29,10 @@ def plot_fit(ds: xr.Dataset, model, path, *, entries=None, title: str | None = N
     title
         Figure title.
     """
-    import matplotlib
+    import matplotlib  # imported here so that the backend is chosen only when drawing
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-
-    from seakeep.retardation.impulse import default_time_grid, impulse_response
 
     dofs = list(model.dofs)
     entries = [(d, d) for d in dofs] if entries is None else list(entries)
@@ -41,25 +42,27 @@ def plot_fit(ds: xr.Dataset, model, path, *, entries=None, title: str | None = N
     a_m, b_m = model.frequency_response(wf)
     t = default_time_grid(w)
     t = t[t <= 6.0 / w[0]]
-    import warnings
-
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         k_d = impulse_response(ds, t).values
     k_m = model.memory.impulse(t)
-    fig, axes = plt.subplots(3, len(entries), figsize=(3.4 * len(entries), 8), layout="constrained", squeeze=False)
+    fig, axes = plt.subplots(
+        3, len(entries), figsize=(3.4 * len(entries), 8), layout="constrained", squeeze=False
+    )
     for c, (ki, kj) in enumerate(entries):
         i, j = dofs.index(ki), dofs.index(kj)
-        for r, (data, fit, lab) in enumerate(((ds["added_mass"].values[:, i, j], a_m[:, i, j], "A"),
-                                              (ds["radiation_damping"].values[:, i, j], b_m[:, i, j], "B"))):
+        rows = (
+            (ds["added_mass"].values[:, i, j], a_m[:, i, j], "A", model.report.r2_added_mass[i, j]),
+            (ds["radiation_damping"].values[:, i, j], b_m[:, i, j], "B", model.report.r2_damping[i, j]),
+        )
+        for r, (data, fit, lab, r2) in enumerate(rows):
             ax = axes[r, c]
             ax.plot(w[valid], data[valid], "ko", ms=3, label="data")
             if not valid.all():
                 ax.plot(w[~valid], data[~valid], "o", mfc="none", mec="0.6", ms=3, label="data (masked)")
             ax.plot(wf, fit, "r-", lw=1.2, label="state-space model")
             ax.set_xscale("log")
-            ax.set_title(f"{lab} {ki}-{kj}  R² {getattr(model.report, 'r2_added_mass' if r == 0 else 'r2_damping')[i, j]:.4f}",
-                         fontsize="small")
+            ax.set_title(f"{lab} {ki}-{kj}  R² {r2:.4f}", fontsize="small")
             ax.set_xlabel("ω [rad/s]")
         ax = axes[2, c]
         ax.plot(t, k_d[:, i, j], "k-", lw=1, label="K(t) of the data")
@@ -68,8 +71,11 @@ def plot_fit(ds: xr.Dataset, model, path, *, entries=None, title: str | None = N
         ax.set_xlabel("t [s]")
     axes[0, 0].legend(fontsize="x-small")
     axes[2, 0].legend(fontsize="x-small")
-    fig.suptitle(title or f"radiation fit: {model.report.n_poles} poles, order {model.report.order}, "
-                 f"U = {model.forward_speed:.3g} m/s")
+    fig.suptitle(
+        title
+        or f"radiation fit: {model.report.n_poles} poles, order {model.report.order}, "
+        f"U = {model.forward_speed:.3g} m/s"
+    )
     path = Path(path)
     fig.savefig(path, dpi=100)
     plt.close(fig)

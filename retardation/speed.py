@@ -33,19 +33,22 @@ terms are exact.
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import xarray as xr
 from scipy.linalg import block_diag
 
 from seakeep.errors import InputError
-from seakeep.hydro.dataset import hydro_dataset
+from seakeep.hydro.dataset import RadiationArrays, hydro_dataset
 from seakeep.hydro.strip import speed_coupling
-from seakeep.retardation.impulse import radiation_data
-from seakeep.retardation.model import FitReport, RadiationModel, StateSpace, _passivity, fit_radiation, r_squared
+from seakeep.retardation.fit import fit_radiation
+from seakeep.retardation.model import FitReport, RadiationModel, StateSpace, r_squared
+from seakeep.retardation.passivity import passivity_margin
 
-__all__ = ["strip_speed_model", "stf_at_speed"]
-PASSIVE = False
-HOLD = False
+__all__ = ["strip_speed_model", "stf_at_speed", "FADE"]
+
+#: ω_c/ω₁ of the high-pass s/(s + ω_c) on the U² memory terms (see the module docstring).
 FADE = 0.3
 
 
@@ -65,12 +68,16 @@ def _end_impedances(rest: xr.Dataset) -> list:
 
 def _check_rest(rest: xr.Dataset):
     if float(rest["forward_speed"].values) != 0.0 or rest.attrs.get("theory") != "stf":
-        raise InputError(f"strip_speed_model needs the STF dataset of the hull at rest; got theory "
-                         f"{rest.attrs.get('theory')!r} at U = {float(rest['forward_speed'].values):.4g} m/s. "
-                         "Solve with theory='stf', forward_speed=0.0, keep_sections=True.")
+        raise InputError(
+            f"strip_speed_model needs the STF dataset of the hull at rest; got theory "
+            f"{rest.attrs.get('theory')!r} at U = {float(rest['forward_speed'].values):.4g} m/s. "
+            "Solve with theory='stf', forward_speed=0.0, keep_sections=True."
+        )
     if "section_added_mass" not in rest or "x" not in rest:
-        raise InputError("the rest dataset has no sectional distributions (needed for the transom terms); solve "
-                         "with keep_sections=True.")
+        raise InputError(
+            "the rest dataset has no sectional distributions (needed for the transom terms); solve "
+            "with keep_sections=True."
+        )
 
 
 def stf_at_speed(rest: xr.Dataset, *, forward_speed: float) -> tuple:
@@ -91,8 +98,9 @@ def stf_at_speed(rest: xr.Dataset, *, forward_speed: float) -> tuple:
     return t.real / w[:, None, None] ** 2, -t.imag / w[:, None, None]
 
 
-def strip_speed_model(rest: xr.Dataset, *, forward_speed: float, tol: float = 0.999,
-                      max_order: int = 24) -> RadiationModel:
+def strip_speed_model(
+    rest: xr.Dataset, *, forward_speed: float, tol: float = 0.999, max_order: int = 24
+) -> RadiationModel:
     """The STF radiation model at speed U, built from zero-speed fits and the exact speed operators.
 
     Parameters
@@ -120,18 +128,51 @@ def strip_speed_model(rest: xr.Dataset, *, forward_speed: float, tol: float = 0.
     n = len(dofs)
     lm, qm = speed_coupling(dofs)
     hull = fit_radiation(rest, tol=tol, max_order=max_order, enforce_passivity=False)
-    ends = []
-    for sign, sa, sb in _end_impedances(rest):
-        dse = hydro_dataset(omega=rest["omega"].values, added_mass=sa, radiation_damping=sb, forward_speed=0.0,
-                            dofs=dofs, theory="stf", rho=float(rest["rho"]), g=float(rest["g"]))
-        ends.append((sign, fit_radiation(dse, tol=tol, max_order=max_order, enforce_passivity=False)))
+    ends = _end_fits(rest, dofs, tol=tol, max_order=max_order)
     a0 = hull.added_mass_inf
     e_inf = sum((sign * m.added_mass_inf for sign, m in ends), np.zeros((n, n)))
     wc = FADE * float(rest["omega"].values[0])
+    binf = u * (a0 @ lm + qm @ a0 + e_inf)
+    cinf = u * u * (qm @ a0 + e_inf) @ lm
+    model = RadiationModel(
+        dofs=dofs,
+        forward_speed=u,
+        added_mass_inf=a0,
+        damping_inf=binf,
+        stiffness_inf=cinf,
+        memory=_speed_memory(hull, ends, u, wc),
+        report=hull.report,
+    )  # report replaced:
+    return replace(model, report=_speed_report(rest, model, hull, ends, wc))
+
+
+def _end_fits(rest: xr.Dataset, dofs: tuple, *, tol: float, max_order: int) -> list:
+    """(sign, RadiationModel) of the zero-speed fit of each end section's impedance."""
+    ends = []
+    for sign, sa, sb in _end_impedances(rest):
+        dse = hydro_dataset(
+            RadiationArrays(
+                omega=rest["omega"].values, added_mass=sa, radiation_damping=sb, dofs=tuple(dofs)
+            ),
+            forward_speed=0.0,
+            theory="stf",
+            rho=float(rest["rho"]),
+            g=float(rest["g"]),
+        )
+        ends.append((sign, fit_radiation(dse, tol=tol, max_order=max_order, enforce_passivity=False)))
+    return ends
+
+
+def _speed_memory(hull: RadiationModel, ends: list, u: float, wc: float) -> StateSpace:
+    """The memory at speed: the hull's and the ends' zero-speed kernels on ẋ + U L x, with the U² terms
+    through the high-pass s/(s + ω_c)."""
+    n = len(hull.dofs)
+    lm, qm = speed_coupling(hull.dofs)
     a_l, b_l, e_l, c_l = [], [], [], []
     for mem_k, q_k in [(hull.memory, u * qm)] + [(m.memory, u * sign * np.eye(n)) for sign, m in ends]:
         m_k = mem_k.order
-        # the velocity's states: K̂ ẋ + U Q G ẋ for the hull (q_k = U Q, the C term only there), U G_e ẋ per end
+        # the velocity's states: K̂ ẋ + U Q G ẋ for the hull (q_k = U Q, the C term only there),
+        # U G_e ẋ per end
         c_v = q_k @ mem_k.C @ np.linalg.inv(mem_k.A) + (mem_k.C if mem_k is hull.memory else 0.0)
         a_l.append(mem_k.A), b_l.append(mem_k.B), e_l.append(np.zeros((m_k, n))), c_l.append(c_v)
         # the position's (input U L x) and the faded U² part ζ' = −ω_c ζ + C ξ_x, output q_k ζ
@@ -139,30 +180,37 @@ def strip_speed_model(rest: xr.Dataset, *, forward_speed: float, tol: float = 0.
         a_l.append(blk), b_l.append(np.zeros((m_k + n, n)))
         e_l.append(np.vstack([u * mem_k.B @ lm, np.zeros((n, n))]))
         c_l.append(np.hstack([mem_k.C if mem_k is hull.memory else np.zeros((n, m_k)), q_k]))
-    mem = StateSpace(A=block_diag(*a_l), B=np.vstack(b_l), C=np.hstack(c_l), D=np.zeros((n, n)), E=np.vstack(e_l))
-    binf = u * (a0 @ lm + qm @ a0 + e_inf)
-    cinf = u * u * (qm @ a0 + e_inf) @ lm
-    model = RadiationModel(dofs=dofs, forward_speed=u, added_mass_inf=a0, damping_inf=binf, stiffness_inf=cinf,
-                           memory=mem, report=hull.report)  # its report replaced below
-    # the report: R² against STF at speed on the band, the margin at speed, the zero-speed fits' rest
+    return StateSpace(
+        A=block_diag(*a_l), B=np.vstack(b_l), C=np.hstack(c_l), D=np.zeros((n, n)), E=np.vstack(e_l)
+    )
+
+
+def _speed_report(
+    rest: xr.Dataset, model: RadiationModel, hull: RadiationModel, ends: list, wc: float
+) -> FitReport:
+    """The report at speed: R² against STF at speed on the band, the margin at speed, the rest from the
+    zero-speed fits."""
+    u, mem = model.forward_speed, model.memory
     a_ref, b_ref = stf_at_speed(rest, forward_speed=u)
     w = rest["omega"].values
     a_m, b_m = model.frequency_response(w)
     active = (np.abs(a_ref).max(axis=0) > 0) | (np.abs(b_ref).max(axis=0) > 0)
-    r2a = np.where(active, r_squared(a_ref, a_m), np.nan)
-    r2b = np.where(active, r_squared(b_ref, b_m), np.nan)
-    dscale = np.sqrt(np.maximum(np.abs(np.einsum("wii->wi", b_ref)).max(axis=0), 1e-300))
-    w_ext = np.geomspace(w[0] / 100, w[-1] * 100, 400)
-    lam, _ = _passivity(lambda z: mem.transfer(z), binf, w_ext, dscale)
     rep = hull.report
-    report = FitReport(order=mem.order, n_poles=rep.n_poles + sum(m.report.n_poles for _, m in ends),
-                       r2_added_mass=r2a, r2_damping=r2b,
-                       max_pole_real=max([rep.max_pole_real] + [m.report.max_pole_real for _, m in ends]),
-                       passivity_margin=float(lam.min()), band=rep.band,
-                       low_frequency=(f"STF at U = {u:.4g} m/s from zero-speed kernels on xdot + U L x (hull "
-                                      f"{rep.n_poles} poles, {len(ends)} end section(s); U^2 terms faded below {wc:.3g} rad/s); " + rep.low_frequency),
-                       added_mass_inf_spread=rep.added_mass_inf_spread,
-                       kramers_kronig_residual=rep.kramers_kronig_residual, impulse_r2=rep.impulse_r2,
-                       passivity_enforced=False)
-    return RadiationModel(dofs=dofs, forward_speed=u, added_mass_inf=a0, damping_inf=binf, stiffness_inf=cinf,
-                          memory=mem, report=report)
+    return FitReport(
+        order=mem.order,
+        n_poles=rep.n_poles + sum(m.report.n_poles for _, m in ends),
+        r2_added_mass=np.where(active, r_squared(a_ref, a_m), np.nan),
+        r2_damping=np.where(active, r_squared(b_ref, b_m), np.nan),
+        max_pole_real=max([rep.max_pole_real] + [m.report.max_pole_real for _, m in ends]),
+        passivity_margin=passivity_margin(mem, model.damping_inf, w, b_ref),
+        band=rep.band,
+        low_frequency=(
+            f"STF at U = {u:.4g} m/s from zero-speed kernels on xdot + U L x (hull "
+            f"{rep.n_poles} poles, {len(ends)} end section(s); U^2 terms faded below {wc:.3g} rad/s); "
+            + rep.low_frequency
+        ),
+        added_mass_inf_spread=rep.added_mass_inf_spread,
+        kramers_kronig_residual=rep.kramers_kronig_residual,
+        impulse_r2=rep.impulse_r2,
+        passivity_enforced=False,
+    )

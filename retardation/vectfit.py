@@ -65,7 +65,7 @@ def relocate_poles(s, h, weight, real, pairs):
         a2 = -(wj * h[:, j])[:, None] * np.concatenate([phi, np.ones((k, 1))], axis=1)
         blk = _ri(np.concatenate([a1, a2], axis=1))
         r = np.linalg.qr(blk, mode="r")
-        rows.append(r[n:2 * n + 1, n:])
+        rows.append(r[n : 2 * n + 1, n:])
     # relaxation: the mean of Re σ over the band is 1 (fixes the scale without forcing d̃ = 1)
     sig = np.concatenate([phi, np.ones((k, 1))], axis=1)
     scale = np.linalg.norm(np.concatenate(rows, axis=0)) / max(k, 1)
@@ -86,7 +86,7 @@ def relocate_poles(s, h, weight, real, pairs):
         bvec[i] = 1.0
         i += 1
     for a in pairs:
-        lam[i:i + 2, i:i + 2] = [[a.real, a.imag], [-a.imag, a.real]]
+        lam[i : i + 2, i : i + 2] = [[a.real, a.imag], [-a.imag, a.real]]
         bvec[i] = 2.0
         i += 2
     z = np.linalg.eigvals(lam - np.outer(bvec, ct) / dt)

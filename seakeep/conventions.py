@@ -66,7 +66,16 @@ __all__ = [
     "encounter_frequency",
     "knots_to_mps",
     "mps_to_knots",
+    "G",
+    "RHO_SEA",
+    "froude_speed",
+    "froude_number",
 ]
+
+#: Standard acceleration of gravity [m/s²], the default ``g`` of every function in seakeep.
+G = 9.81
+#: Sea-water density [kg/m³], the default ``rho`` of every function in seakeep.
+RHO_SEA = 1025.0
 
 #: DOF names in index order 0..5.
 DOF_NAMES: tuple[str, ...] = ("Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw")
@@ -346,3 +355,13 @@ def knots_to_mps(speed_kn):
 def mps_to_knots(speed):
     """Speed in m/s to knots."""
     return np.asarray(speed, dtype=float) * (3600.0 / 1852.0)
+
+
+def froude_speed(froude_number, length, *, g: float = G):
+    """The speed U = Fn √(g L) [m/s] of a length Froude number Fn on a length L [m]."""
+    return float(froude_number) * math.sqrt(g * float(length))
+
+
+def froude_number(speed, length, *, g: float = G):
+    """The length Froude number Fn = U / √(g L) of a speed U [m/s] on a length L [m]."""
+    return float(speed) / math.sqrt(g * float(length))

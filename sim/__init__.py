@@ -4,14 +4,15 @@ Public names
 ------------
 VesselModel, default_vessel
     Mass, restoring, the fitted radiation model, excitation and actuators; the built-in 40 m craft.
-Sea, WaveRealization
+Sea, WaveRealization, realize
     Regular waves, JONSWAP / ITTC–Bretschneider spectra with cos-2s spreading; realizations drawn
-    with an explicit random generator, signed encounter frequencies.
+    with an explicit random generator, signed encounter frequencies; ``realize`` draws a sea over
+    the band a vessel's excitation covers.
 TrimTabs, default_trim_tabs
     Transom trim tabs (Savitsky & Brown 1976) with servo lag, rate and deflection limits.
-Simulator, simulate, simulate_many
+Simulator, simulate, simulate_many, CumminsStep
     The step API, a whole run to an xarray Dataset, and many runs as one batched recursion
-    (any concurrent.futures executor).
+    (any concurrent.futures executor) — all three on one step kernel, ``CumminsStep``.
 Recorder, McapRecorder, RerunRecorder, StepLog, read_log
     Logging sinks given to ``simulate(recorders=...)`` — the MCAP log (Foxglove reads it), the
     rerun recording — a run through the step API logged with ``StepLog``, and the MCAP log read
@@ -21,12 +22,35 @@ It imports :mod:`seakeep.retardation`, :mod:`seakeep.hydro` and the root only.
 """
 
 from seakeep.sim.actuators import TrimTabs, default_trim_tabs
+from seakeep.sim.cummins import CumminsStep
 from seakeep.sim.integrate import Simulator, discretise
 from seakeep.sim.recorders import McapRecorder, Recorder, RerunRecorder
+from seakeep.sim.recording import StepLog, point_vertical
 from seakeep.sim.replay import read_log
-from seakeep.sim.simulate import StepLog, point_vertical, simulate, simulate_many
+from seakeep.sim.simulate import simulate, simulate_many
 from seakeep.sim.vessel import VesselModel, default_vessel
-from seakeep.sim.waves import Sea, WaveRealization, jonswap, pierson_moskowitz, spreading
+from seakeep.sim.waves import Sea, WaveRealization, jonswap, pierson_moskowitz, realize, spreading
 
-__all__ = ["VesselModel", "default_vessel", "Sea", "WaveRealization", "TrimTabs", "default_trim_tabs", "Simulator",
-           "discretise", "simulate", "simulate_many", "McapRecorder", "RerunRecorder", "Recorder", "StepLog", "read_log", "point_vertical", "jonswap", "pierson_moskowitz", "spreading"]
+__all__ = [
+    "VesselModel",
+    "default_vessel",
+    "Sea",
+    "WaveRealization",
+    "realize",
+    "TrimTabs",
+    "default_trim_tabs",
+    "Simulator",
+    "CumminsStep",
+    "discretise",
+    "simulate",
+    "simulate_many",
+    "McapRecorder",
+    "RerunRecorder",
+    "Recorder",
+    "StepLog",
+    "read_log",
+    "point_vertical",
+    "jonswap",
+    "pierson_moskowitz",
+    "spreading",
+]

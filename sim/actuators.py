@@ -26,10 +26,47 @@ import numpy as np
 
 from seakeep.errors import InputError
 
-__all__ = ["TrimTabs", "default_trim_tabs"]
+__all__ = ["Servo", "TrimTabs", "ActuatorSet", "default_trim_tabs"]
 
 #: Savitsky & Brown (1976): ΔC_L per (c/B) σ δ[deg].
 SAVITSKY_BROWN_FLAP = 0.046
+
+
+def _limited(s, c, servo, lower, upper):
+    """The servo's update, written once for arrays (``np.minimum``, ``np.maximum``) and for
+    plain floats (``min``, ``max``): command clipped to the range, lag, rate limit, range."""
+    c = lower(upper(c, 0.0), servo.top)
+    step = lower(upper((c - s) * servo.lag, -servo.most), servo.most)
+    return lower(upper(s + step, 0.0), servo.top)
+
+
+@dataclass(frozen=True)
+class Servo:
+    """A first-order servo with rate and deflection limits, discretised at a step dt.
+
+    Attributes
+    ----------
+    top
+        Deflection limit [rad] (deflections lie in 0 … top).
+    most
+        Largest change in one step [rad] (rate limit × dt).
+    lag
+        Share of the command error closed in one step, 1 − exp(−dt/τ).
+    """
+
+    top: float
+    most: float
+    lag: float
+
+    def advance(self, state, command) -> np.ndarray:
+        """Deflections after one step toward ``command`` [rad]; ``state`` (..., m), ``command``
+        broadcast to it."""
+        s = np.asarray(state, float)
+        return _limited(s, np.asarray(command, float), self, np.minimum, np.maximum) + np.zeros_like(s)
+
+    def advance_floats(self, state, command) -> list:
+        """:meth:`advance` for one actuator's inputs as plain floats (a few µs less a step)."""
+        return [_limited(float(s), float(c), self, min, max) for s, c in zip(state, command)]
 
 
 @dataclass(frozen=True)
@@ -81,20 +118,30 @@ class TrimTabs:
         """Deflections after one step toward ``command`` [rad] (None: hold the last command…
         i.e. keep the present deflections): servo lag exp(−dt/τ), rate and deflection limits.
         ``state`` (2,) or a batch (..., 2), ``command`` broadcast to it."""
-        s = np.asarray(state, float)
         if command is None:
-            return s.copy()
-        top, most = self.max_deflection, self.rate_limit * dt
-        cmd = np.minimum(np.maximum(np.asarray(command, float), 0.0), top)
-        step = np.minimum(np.maximum((cmd - s) * (1.0 - math.exp(-dt / self.time_constant)), -most), most)
-        return np.minimum(np.maximum(s + step, 0.0), top) + np.zeros_like(s)
+            return np.array(state, float)
+        return self.servo(dt).advance(state, command)
+
+    def servo(self, dt: float) -> Servo:
+        """The tabs' servo discretised at the step ``dt`` [s]."""
+        return Servo(
+            top=self.max_deflection, most=self.rate_limit * dt, lag=1.0 - math.exp(-dt / self.time_constant)
+        )
 
     def lift(self, state, *, forward_speed: float, rho: float = 1025.0) -> np.ndarray:
         """Lift of each tab [N], upwards: 0.046 (c/B) σ δ_deg (ρ/2) U² B²."""
         sigma = self.span / self.beam
         delta_deg = np.degrees(np.asarray(state, float))
-        return SAVITSKY_BROWN_FLAP * (self.chord / self.beam) * sigma * delta_deg * 0.5 * rho * forward_speed**2 \
+        return (
+            SAVITSKY_BROWN_FLAP
+            * (self.chord / self.beam)
+            * sigma
+            * delta_deg
+            * 0.5
+            * rho
+            * forward_speed**2
             * self.beam**2
+        )
 
     @property
     def x_lift(self) -> float:
@@ -111,6 +158,88 @@ class TrimTabs:
         return np.stack([comp.get(d, np.zeros_like(total)) for d in dofs], axis=-1)
 
 
+class ActuatorSet:
+    """The actuators of a vessel as one stacked input vector (their inputs in order, (..., m)).
+
+    Parameters
+    ----------
+    actuators
+        The vessel's actuators (each with ``n_inputs``, ``initial_state``, ``advance``, ``force``).
+    forward_speed, dofs, rho
+        U [m/s], the DOF names and the water density [kg/m³] their forces are computed with.
+
+    Attributes
+    ----------
+    sizes
+        Inputs of each actuator; ``n_inputs`` their sum, ``names`` the inputs' names.
+    gain
+        (m, n) with F = δ @ gain when every actuator's force is linear in its inputs (checked on
+        unit and random deflections), else None (then each actuator's ``force`` is called).
+    """
+
+    def __init__(self, actuators, *, forward_speed: float, dofs, rho: float):
+        self.actuators = tuple(actuators)
+        self.forward_speed, self.dofs, self.rho = float(forward_speed), tuple(dofs), float(rho)
+        self.sizes = [a.n_inputs for a in self.actuators]
+        self.n_inputs = int(sum(self.sizes))
+        self.names = [nm for a in self.actuators for nm in a.names]
+        self._split = np.cumsum(self.sizes)[:-1]
+        self.gain = self._linear_gain()
+
+    @classmethod
+    def of(cls, vessel) -> "ActuatorSet":
+        """The actuators of a :class:`~seakeep.sim.VesselModel`."""
+        return cls(
+            vessel.actuators,
+            forward_speed=vessel.forward_speed,
+            dofs=vessel.dofs,
+            rho=float(vessel.hydro["rho"]),
+        )  # read once: a Dataset lookup per step costs more than a step
+
+    def _linear_gain(self):
+        m = self.n_inputs
+        if m == 0:
+            return None
+        g = self._force_each(np.eye(m))
+        probe = np.random.default_rng(0).uniform(0.0, 0.1, size=(3, m))
+        return g if np.allclose(self._force_each(probe), probe @ g, rtol=1e-12, atol=0.0) else None
+
+    def split(self, act) -> list:
+        """The stacked inputs (..., m) as one array per actuator."""
+        return np.split(np.asarray(act, float), self._split, axis=-1) if self.actuators else []
+
+    def initial(self) -> np.ndarray:
+        """The stacked initial deflections (m,)."""
+        return np.concatenate([a.initial_state() for a in self.actuators]) if self.actuators else np.zeros(0)
+
+    def force(self, act) -> np.ndarray:
+        """Generalised force (..., n) of the stacked deflections ``act`` (..., m)."""
+        if self.gain is not None:
+            return act @ self.gain
+        return self._force_each(np.asarray(act, float))
+
+    def _force_each(self, act) -> np.ndarray:
+        f = np.zeros(act.shape[:-1] + (len(self.dofs),))
+        for a, s in zip(self.actuators, self.split(act)):
+            f = f + a.force(s, forward_speed=self.forward_speed, dofs=self.dofs, rho=self.rho)
+        return f
+
+    def advance(self, act, commands, dt: float) -> np.ndarray:
+        """Stacked deflections after one step: ``commands`` stacked (..., m), or one entry per
+        actuator (an array, or None: that actuator holds), or None (all hold)."""
+        if not self.actuators:
+            return np.array(act, float)
+        if commands is None:
+            commands = [None] * len(self.actuators)
+        elif not isinstance(commands, (list, tuple)):
+            if len(self.actuators) == 1:
+                return self.actuators[0].advance(act, commands, dt)
+            commands = self.split(commands)
+        return np.concatenate(
+            [a.advance(s, c, dt) for a, s, c in zip(self.actuators, self.split(act), commands)], axis=-1
+        )
+
+
 def default_trim_tabs(hull) -> TrimTabs:
     """Tabs for the built-in vessel: each a third of the transom beam in span, chord 3 % of the
     waterline length, 0 … 15° with 20°/s and a 0.1 s servo lag (docs/validation.md §6 gives the
@@ -120,6 +249,13 @@ def default_trim_tabs(hull) -> TrimTabs:
     if b_t <= 0:
         raise InputError("the hull has no transom (its aftmost station has no breadth) to carry trim tabs.")
     span = b_t / 3
-    return TrimTabs(beam=b_t, chord=0.03 * hull.length, span=span, x_transom=float(hull.x[0]),
-                    y=(0.25 * b_t, -0.25 * b_t), max_deflection=math.radians(15.0),
-                    rate_limit=math.radians(20.0), time_constant=0.1)
+    return TrimTabs(
+        beam=b_t,
+        chord=0.03 * hull.length,
+        span=span,
+        x_transom=float(hull.x[0]),
+        y=(0.25 * b_t, -0.25 * b_t),
+        max_deflection=math.radians(15.0),
+        rate_limit=math.radians(20.0),
+        time_constant=0.1,
+    )

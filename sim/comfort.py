@@ -18,13 +18,25 @@
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 from scipy.special import ndtr
 
 from seakeep.errors import InputError
 
-__all__ = ["msi", "wf_response", "wf_weighted", "msdv", "WfFilter", "RunningMSI"]
+__all__ = [
+    "msi",
+    "wf_response",
+    "wf_weighted",
+    "msdv",
+    "ComfortSummary",
+    "comfort_summary",
+    "WfFilter",
+    "RunningMSI",
+    "RecordMSI",
+    "msi_of_sums",
+]
 
 G = 9.81
 
@@ -73,15 +85,41 @@ def msdv(acceleration, dt: float) -> float:
     return float(math.sqrt(np.sum(aw**2) * dt))
 
 
+@dataclass(frozen=True)
+class ComfortSummary:
+    """MSI [%] and MSDV [m/s^1.5] per point (NaN for a record too short)."""
+
+    msi: np.ndarray
+    msdv: np.ndarray
+
+    def as_dict(self) -> dict:
+        """{"msi": …, "msdv": …}: a run's summary as the recorders take it."""
+        return {"msi": self.msi, "msdv": self.msdv}
+
+
+def comfort_summary(vacc, dt: float) -> ComfortSummary:
+    """MSI and MSDV per point (the columns of ``vacc`` (T, P)), leaving out the start-up
+    transient: the first tenth of the record, at most 60 s."""
+    nt = vacc.shape[0]
+    skip = int(round(min(0.1 * (nt - 1) * dt, 60.0) / dt))
+    ok = nt - skip >= 8
+    return ComfortSummary(
+        msi=np.array([msi(vacc[skip:, j], dt) if ok else math.nan for j in range(vacc.shape[1])]),
+        msdv=np.array([msdv(vacc[skip:, j], dt) if ok else math.nan for j in range(vacc.shape[1])]),
+    )
+
+
 def _wf_sections():
     """The Wf weighting as four analogue biquads (b, a) in s [rad/s] (the factors of wf_response)."""
     w1, w2 = 2 * math.pi * 0.08, 2 * math.pi * 0.63
     w4, q4 = 2 * math.pi * 0.25, 0.86
     w5, q5, w6, q6 = 2 * math.pi * 0.0625, 0.8, 2 * math.pi * 0.1, 0.8
-    return [([1.0, 0.0, 0.0], [1.0, math.sqrt(2) * w1, w1 * w1]),
-            ([0.0, 0.0, 1.0], [1.0 / w2**2, math.sqrt(2) / w2, 1.0]),
-            ([0.0, 0.0, 1.0], [1.0 / w4**2, 1.0 / (q4 * w4), 1.0]),
-            ([1.0, w5 / q5, w5**2], [1.0, w6 / q6, w6**2])]
+    return [
+        ([1.0, 0.0, 0.0], [1.0, math.sqrt(2) * w1, w1 * w1]),
+        ([0.0, 0.0, 1.0], [1.0 / w2**2, math.sqrt(2) / w2, 1.0]),
+        ([0.0, 0.0, 1.0], [1.0 / w4**2, 1.0 / (q4 * w4), 1.0]),
+        ([1.0, w5 / q5, w5**2], [1.0, w6 / q6, w6**2]),
+    ]
 
 
 class WfFilter:
@@ -90,7 +128,15 @@ class WfFilter:
     (their corners, ≤ 0.63 Hz, are far below the Nyquist frequency of a control step), cascaded
     into one 8-state realization (a step is one small matrix product for the whole batch).
 
-    ``WfFilter(dt, n)``; ``step(a)`` with a (n,) [m/s²] returns a_w (n,); ``reset(mask)``.
+    ``WfFilter(dt, n)``; ``step(a)`` with a (n,) [m/s²] returns a_w (n,); ``step_one(a)`` the
+    same for the first signal with plain floats; ``reset(mask)``.
+
+    Attributes
+    ----------
+    a, b, c, d
+        The realization w_{k+1} = a w_k + b u_k, a_w = c·w_k + d u_k: (8, 8), (8,), (8,), float.
+    state
+        (n, 8) the filter states of the n signals.
     """
 
     def __init__(self, dt: float, n: int = 1):
@@ -117,7 +163,8 @@ class WfFilter:
             c_big = np.hstack([dk @ c_big, ck])
             d_big = dk @ d_big
             a_big = a_new
-        self._at, self._b, self._c, self._d = a_big.T, b_big[:, 0], c_big[0], float(d_big[0, 0])
+        self.a, self.b, self.c, self.d = a_big, b_big[:, 0], c_big[0], float(d_big[0, 0])
+        self._at = a_big.T
         self.state = np.zeros((int(n), a_big.shape[0]))
 
     def reset(self, mask=None) -> None:
@@ -128,8 +175,15 @@ class WfFilter:
 
     def step(self, a) -> np.ndarray:
         u = np.asarray(a, float).reshape(self.state.shape[0])
-        y = self.state @ self._c + self._d * u
-        self.state = self.state @ self._at + u[:, None] * self._b
+        y = self.state @ self.c + self.d * u
+        self.state = self.state @ self._at + u[:, None] * self.b
+        return y
+
+    def step_one(self, a: float) -> float:
+        """:meth:`step` of the first signal only, ``a`` a float [m/s²] → a_w (a float)."""
+        w = self.state[0]
+        y = float(self.c @ w) + self.d * a
+        self.state[0] = self.a @ w + self.b * a
         return y
 
 
@@ -166,7 +220,7 @@ class RunningMSI:
     def value(self) -> np.ndarray:
         """MSI [%] of each record so far (0 for fewer than 8 samples)."""
         if self._s.shape[0] == 1:  # one record: plain floats are ~10x faster than 1-element arrays
-            return np.array([self._scalar(*self._s[0])])
+            return np.array([msi_of_sums(*self._s[0], dt=self.dt, g=self.g)])
         n, sa, sa2, sabs, sd2 = self._s.T
         nn = np.maximum(n, 1.0)
         mean = sa / nn
@@ -179,15 +233,44 @@ class RunningMSI:
         z = (np.log10(abs_s / self.g) - mu) / 0.4
         return np.where(ok, 100.0 * ndtr(z), 0.0)
 
-    def _scalar(self, n, sa, sa2, sabs, sd2) -> float:
-        if n < 8:
-            return 0.0
-        mean = sa / n
-        var = sa2 / n - mean * mean
-        mean_abs = sabs / n - abs(mean)
-        if var <= 0 or mean_abs <= 0:
-            return 0.0
-        we = math.sqrt(sd2 / (n - 1) / self.dt**2 / var)
-        mu = -0.819 + 2.32 * math.log10(max(we, 1e-12)) ** 2
-        z = (math.log10(mean_abs / self.g) - mu) / 0.4
-        return 50.0 * math.erfc(-z / math.sqrt(2.0))
+
+class RecordMSI:
+    """:class:`RunningMSI` of one record with plain floats (a single env's step): ``update(a)``
+    with a float [m/s²], ``value()`` the MSI [%] so far, ``reset()``."""
+
+    def __init__(self, dt: float, *, g: float = G):
+        self.dt, self.g = float(dt), float(g)
+        self.reset()
+
+    def reset(self) -> None:
+        self.count = self.sum = self.sum_sq = self.sum_abs = self.sum_diff_sq = self.last = 0.0
+
+    def update(self, a: float) -> None:
+        if self.count > 0:
+            self.sum_diff_sq += (a - self.last) ** 2
+        self.count += 1.0
+        self.sum += a
+        self.sum_sq += a * a
+        self.sum_abs += abs(a)
+        self.last = a
+
+    def value(self) -> float:
+        return msi_of_sums(
+            self.count, self.sum, self.sum_sq, self.sum_abs, self.sum_diff_sq, dt=self.dt, g=self.g
+        )
+
+
+def msi_of_sums(n, sa, sa2, sabs, sd2, *, dt: float, g: float = G) -> float:
+    """MSI [%] of a record from its running sums: count ``n``, Σa, Σa², Σ|a| and Σ(Δa)² (the
+    formula of :func:`msi`, as :class:`RunningMSI` explains); 0 for fewer than 8 samples."""
+    if n < 8:
+        return 0.0
+    mean = sa / n
+    var = sa2 / n - mean * mean
+    mean_abs = sabs / n - abs(mean)
+    if var <= 0 or mean_abs <= 0:
+        return 0.0
+    we = math.sqrt(sd2 / (n - 1) / dt**2 / var)
+    mu = -0.819 + 2.32 * math.log10(max(we, 1e-12)) ** 2
+    z = (math.log10(mean_abs / g) - mu) / 0.4
+    return 50.0 * math.erfc(-z / math.sqrt(2.0))

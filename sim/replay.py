@@ -10,107 +10,184 @@ recovered). A file that is not MCAP, or not a seakeep run, raises
 
 from __future__ import annotations
 
+import dataclasses
 import json
+import math
+import struct
 import warnings
+from dataclasses import dataclass
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
 import xarray as xr
 
 from seakeep.errors import LogFileError, SeakeepWarning
-from seakeep.sim.recorders.mcap import _OUT, TOPICS
+from seakeep.sim.recorders.base import CHANNELS, RunHeader
+from seakeep.sim.recorders.mcap import TOPICS, message_field
+from seakeep.sim.recorders.rerun import RerunRecorder
+from seakeep.sim.simulate import simulate
+from seakeep.sim.vessel import default_vessel
+from seakeep.sim.waves import Sea, realize
 
-__all__ = ["read_log", "rebuild", "resimulate", "to_rerun"]
+__all__ = ["read_log", "rebuild", "rebuild_sea", "resimulate", "to_rerun", "RebuiltRun", "Resimulation"]
 
 _MAGIC = b"\x89MCAP0\r\n"
+#: the dim of each column's second axis (wave_elevation has none)
+_DIMS = {
+    "position": "dof",
+    "velocity": "dof",
+    "acceleration": "dof",
+    "force": "dof",
+    "actuator": "actuator_input",
+    "command": "actuator_input",
+    "vertical_acceleration": "point",
+    "reward": "reward_term",
+}
 
 
-def read_log(path) -> xr.Dataset:
-    """The run logged in the MCAP file ``path`` as an xarray Dataset (the variables and
-    coordinates of :func:`~seakeep.sim.simulate`; float64 values exact)."""
-    import struct
-
-    import zstandard
+def _damaged():
+    """The exceptions a damaged or cut MCAP file raises while being read."""
+    import zstandard  # the MCAP reader's own dependencies: loaded with the reader
     from mcap.exceptions import McapError
-    from mcap.reader import NonSeekingReader
 
-    damaged = (McapError, EOFError, ValueError, OSError, KeyError, struct.error, zstandard.ZstdError)
+    return (McapError, EOFError, ValueError, OSError, KeyError, struct.error, zstandard.ZstdError)
 
-    path = Path(path)
+
+@dataclass(frozen=True)
+class _Records:
+    """What a pass over the file gave: the metadata records, the decoded messages per topic, and
+    whether both passes reached the end."""
+
+    meta: dict
+    rows: dict
+    complete: bool
+
+
+def _read_records(path: Path) -> _Records:
+    from mcap.reader import NonSeekingReader  # the MCAP SDK, loaded when a log is read
+
+    damaged = _damaged()
     with open(path, "rb") as f:
         head = f.read(len(_MAGIC))
         if head != _MAGIC:
-            raise LogFileError(f"{path}: not an MCAP file (it starts with {head[:8]!r}, MCAP files with "
-                               f"{_MAGIC!r}); give a log written by seakeep (McapRecorder, seakeep simulate --mcap).")
+            raise LogFileError(
+                f"{path}: not an MCAP file (it starts with {head[:8]!r}, MCAP files with "
+                f"{_MAGIC!r}); give a log written by seakeep (McapRecorder, seakeep simulate --mcap)."
+            )
         f.seek(0)
-        reader = NonSeekingReader(f, validate_crcs=True)
         meta, rows, complete = {}, {t: [] for t in TOPICS}, True
         try:
-            for rec in reader.iter_metadata():
+            for rec in NonSeekingReader(f, validate_crcs=True).iter_metadata():
                 meta[rec.name] = dict(rec.metadata)
         except damaged:
             complete = False
         f.seek(0)
-        reader = NonSeekingReader(f, validate_crcs=True)
         try:
-            for _, channel, message in reader.iter_messages(log_time_order=False):
+            for _, channel, message in NonSeekingReader(f, validate_crcs=True).iter_messages(
+                log_time_order=False
+            ):
                 if channel.topic in rows and channel.topic != "/vessel/pose":
                     rows[channel.topic].append(json.loads(message.data))
         except damaged:
             complete = False
     if "seakeep.run" not in meta:
-        raise LogFileError(f"{path}: an MCAP file without the seakeep.run metadata record — not a seakeep run log, "
-                           "or cut before its header; nothing to read.")
-    header = json.loads(meta["seakeep.run"]["header"])
-    attrs = json.loads(meta["seakeep.run"]["attrs"])
+        raise LogFileError(
+            f"{path}: an MCAP file without the seakeep.run metadata record — not a seakeep run log, "
+            "or cut before its header; nothing to read."
+        )
+    return _Records(meta=meta, rows=rows, complete=complete)
+
+
+def _column(msgs, c, names, n):
+    """One column of ``n`` messages: (dims, values) for the Dataset."""
+    field = message_field(c)
+    if names is None:
+        return ("time",), np.array([m[field] for m in msgs], float)
+    if not names:
+        return ("time", "actuator_input"), np.zeros((n, 0))
+    return ("time", _DIMS[c]), np.array([[m[field][k] for k in names] for m in msgs], float).reshape(
+        n, len(names)
+    )
+
+
+def _columns(rows, header) -> tuple:
+    """The Dataset's variables of the messages (as many samples as every logged topic has), and
+    that number."""
     dofs, inputs, points = header["dofs"], header["actuator_inputs"], header["points"]
     terms = header.get("reward_terms", [])
-    present = {t for t in rows if t != "/vessel/pose" and (t not in ("/actuators", "/controller") or inputs)
-               and (t != "/reward" or terms)}
+    present = {
+        t
+        for t in rows
+        if t != "/vessel/pose"
+        and (t not in ("/actuators", "/controller") or inputs)
+        and (t != "/reward" or terms)
+    }
     n = min(len(rows[t]) for t in present)
-    keys = {"position": dofs, "velocity": dofs, "acceleration": dofs, "force": dofs, "wave_elevation": None,
-            "actuator": inputs, "command": inputs, "vertical_acceleration": list(points), "reward": terms}
-    data = {}
-    for topic, (_, cols) in TOPICS.items():
-        if topic == "/reward" and not terms:
-            continue
-        for c in cols:
-            msgs = rows[topic][:n]
-            k = keys[c]
-            if k is None:
-                data[c] = (("time",), np.array([m[_OUT.get(c, c)] for m in msgs], float))
-            elif not k:
-                data[c] = (("time", "actuator_input"), np.zeros((n, 0)))
-            else:
-                dim = {"position": "dof", "velocity": "dof", "acceleration": "dof", "force": "dof",
-                       "actuator": "actuator_input", "command": "actuator_input", "vertical_acceleration": "point",
-                       "reward": "reward_term"}[c]
-                data[c] = (("time", dim), np.array([[m[_OUT.get(c, c)][name] for name in k] for m in msgs], float)
-                           .reshape(n, len(k)))
-    t = np.array([m["time"] for m in rows["/motions"][:n]], float)
-    if "seakeep.summary" in meta:
+    keys = {
+        "position": dofs,
+        "velocity": dofs,
+        "acceleration": dofs,
+        "force": dofs,
+        "wave_elevation": None,
+        "actuator": inputs,
+        "command": inputs,
+        "vertical_acceleration": list(points),
+        "reward": terms,
+    }
+    data = {
+        c: _column(rows[topic][:n], c, keys[c], n)
+        for topic, (_, cols) in TOPICS.items()
+        if topic != "/reward" or terms
+        for c in cols
+    }
+    return data, n
+
+
+def read_log(path) -> xr.Dataset:
+    """The run logged in the MCAP file ``path`` as an xarray Dataset (the variables and
+    coordinates of :func:`~seakeep.sim.simulate`; float64 values exact)."""
+    path = Path(path)
+    recs = _read_records(path)
+    header = json.loads(recs.meta["seakeep.run"]["header"])
+    attrs = json.loads(recs.meta["seakeep.run"]["attrs"])
+    points, terms = header["points"], header.get("reward_terms", [])
+    data, n = _columns(recs.rows, header)
+    t = np.array([m["time"] for m in recs.rows["/motions"][:n]], float)
+    summary = recs.meta.get("seakeep.summary")
+    if summary is not None:
         for name in ("msi", "msdv"):
-            data[name] = (("point",), np.array([np.nan if v is None else v for v in
-                                                json.loads(meta["seakeep.summary"][name])], float))
-    expected = attrs.get("n_samples")
-    if not complete or "seakeep.summary" not in meta:
+            data[name] = (
+                ("point",),
+                np.array([np.nan if v is None else v for v in json.loads(summary[name])], float),
+            )
+    if not recs.complete or summary is None:
+        expected = attrs.get("n_samples")
         total = f" of {expected}" if expected and expected > 0 else ""
-        warnings.warn(f"{path}: the log is incomplete (cut short or damaged); recovered {n}{total} samples "
-                      f"({t[-1] if n else 0.0:.6g} s of simulated time) from its complete chunks.", SeakeepWarning,
-                      stacklevel=2)
+        warnings.warn(
+            f"{path}: the log is incomplete (cut short or damaged); recovered {n}{total} samples "
+            f"({t[-1] if n else 0.0:.6g} s of simulated time) from its complete chunks.",
+            SeakeepWarning,
+            stacklevel=2,
+        )
     extra = {"reward_term": terms} if terms else {}
-    return xr.Dataset(data, coords={"time": t, "dof": dofs, "actuator_input": inputs, "point": list(points), **extra,
-                                    "point_x": ("point", [float(v[0]) for v in points.values()]),
-                                    "point_y": ("point", [float(v[1]) for v in points.values()])}, attrs=attrs)
+    return xr.Dataset(
+        data,
+        coords={
+            "time": t,
+            "dof": header["dofs"],
+            "actuator_input": header["actuator_inputs"],
+            "point": list(points),
+            **extra,
+            "point_x": ("point", [float(v[0]) for v in points.values()]),
+            "point_y": ("point", [float(v[1]) for v in points.values()]),
+        },
+        attrs=attrs,
+    )
 
 
 def _sea_from(cfg):
     """The :class:`~seakeep.sim.Sea` of a log's configuration (None: calm water)."""
-    import dataclasses
-    import math
-
-    from seakeep.sim.waves import Sea
-
     if cfg is None:
         return None
     kw = {}
@@ -122,7 +199,24 @@ def _sea_from(cfg):
     return Sea(**kw)
 
 
-def rebuild(path) -> tuple:
+class RebuiltRun(NamedTuple):
+    """What :func:`rebuild` gives: the vessel, the sea (None: calm water) and the log's configuration."""
+
+    vessel: object
+    sea: object
+    config: dict
+
+
+class Resimulation(NamedTuple):
+    """What :func:`resimulate` gives: the logged run, the run again, and the largest absolute
+    difference of position, velocity and acceleration ({name: float})."""
+
+    logged: xr.Dataset
+    again: xr.Dataset
+    difference: dict
+
+
+def rebuild(path) -> RebuiltRun:
     """(vessel, sea, config) of the run logged in ``path``, rebuilt from its metadata: the
     built-in vessel from its arguments (the hydro and fit come from the cache or are recomputed),
     the sea from its parameters.
@@ -137,17 +231,17 @@ def rebuild(path) -> tuple:
     args = dict(config.get("vessel", {}))
     kind = args.pop("kind", None)
     if kind != "default_vessel":
-        raise LogFileError(f"{path}: the run's vessel was built from hull {args.get('hull', '?')!r} with "
-                           "VesselModel.build, which the log does not hold; rebuild that vessel and pass it as "
-                           "resimulate(path, vessel=...).")
-    from seakeep.sim.vessel import default_vessel
-
+        raise LogFileError(
+            f"{path}: the run's vessel was built from hull {args.get('hull', '?')!r} with "
+            "VesselModel.build, which the log does not hold; rebuild that vessel and pass it as "
+            "resimulate(path, vessel=...)."
+        )
     args["dofs"], args["headings"] = tuple(args["dofs"]), tuple(args["headings"])
-    return default_vessel(**args), _sea_from(config.get("sea")), config
+    return RebuiltRun(default_vessel(**args), _sea_from(config.get("sea")), config)
 
 
 def _metadata(path) -> dict:
-    from mcap.reader import NonSeekingReader
+    from mcap.reader import NonSeekingReader  # the MCAP SDK, loaded when a log is read
 
     with open(path, "rb") as f:
         if f.read(len(_MAGIC)) != _MAGIC:
@@ -162,18 +256,18 @@ def _metadata(path) -> dict:
     raise LogFileError(f"{path}: no seakeep.run metadata record; not a seakeep run log.")
 
 
-def resimulate(path, *, vessel=None) -> tuple:
+def resimulate(path, *, vessel=None) -> Resimulation:
     """Run the logged run again — the same vessel, sea, seed, step and the logged controller
     commands — and compare. Returns (logged, again, largest absolute difference of position,
-    velocity and acceleration per DOF as a dict)."""
-    from seakeep.sim.simulate import simulate
-
+    velocity and acceleration as a dict) as a :class:`Resimulation`."""
     logged = read_log(path)
     v, sea, config = rebuild(path) if vessel is None else (vessel, *rebuild_sea(path))
     a = logged.attrs
     if sea is not None and int(a.get("seed", -1)) < 0:
-        raise LogFileError(f"{path}: the run's waves were drawn without a seed (an env episode, or simulate(rng=...)); "
-                           "they cannot be drawn again, so the run cannot be resimulated.")
+        raise LogFileError(
+            f"{path}: the run's waves were drawn without a seed (an env episode, or simulate(rng=...)); "
+            "they cannot be drawn again, so the run cannot be resimulated."
+        )
     dt = float(a["dt"])
     duration = config.get("duration")
     duration = float(duration) if duration is not None else (logged.sizes["time"] - 1) * dt
@@ -185,15 +279,26 @@ def resimulate(path, *, vessel=None) -> tuple:
         k = int(round(state["time"] / dt))
         return np.split(cmd[min(k, cmd.shape[0] - 1)], splits)
 
-    again = simulate(v, sea, duration=duration, dt=dt, seed=None if a["seed"] < 0 else int(a["seed"]),
-                     n_components=int(a.get("n_components", 200)), controller=replayed if a.get("controlled") else None,
-                     points={str(p): (float(x), float(y)) for p, x, y in
-                             zip(logged["point"].values, logged["point_x"].values, logged["point_y"].values)},
-                     memory=bool(a.get("memory", 1)))
+    again = simulate(
+        v,
+        sea,
+        duration=duration,
+        dt=dt,
+        seed=None if a["seed"] < 0 else int(a["seed"]),
+        n_components=int(a.get("n_components", 200)),
+        controller=replayed if a.get("controlled") else None,
+        points={
+            str(p): (float(x), float(y))
+            for p, x, y in zip(logged["point"].values, logged["point_x"].values, logged["point_y"].values)
+        },
+        memory=bool(a.get("memory", 1)),
+    )
     n = logged.sizes["time"]
-    diff = {name: float(np.abs(again[name].values[:n] - logged[name].values).max())
-            for name in ("position", "velocity", "acceleration")}
-    return logged, again, diff
+    diff = {
+        name: float(np.abs(again[name].values[:n] - logged[name].values).max())
+        for name in ("position", "velocity", "acceleration")
+    }
+    return Resimulation(logged, again, diff)
 
 
 def rebuild_sea(path) -> tuple:
@@ -205,9 +310,6 @@ def rebuild_sea(path) -> tuple:
 def to_rerun(path, rrd=None, *, spawn: bool = False) -> None:
     """Convert the MCAP log ``path`` to a rerun recording (``rrd`` file, or a spawned viewer),
     with the hull mesh from the log and the wave surface when the sea can be rebuilt."""
-    from seakeep.sim.recorders.base import CHANNELS, RunHeader
-    from seakeep.sim.recorders.rerun import RerunRecorder
-
     ds = read_log(path)
     meta = _metadata(path)
     mesh = _mesh(path)
@@ -215,27 +317,35 @@ def to_rerun(path, rrd=None, *, spawn: bool = False) -> None:
     try:
         vessel, sea, config = rebuild(path)
         if sea is not None and int(ds.attrs.get("seed", -1)) >= 0:  # waves drawn without a seed: not redrawn
-            from seakeep.sim.simulate import _realize
-
             a = ds.attrs
-            wave_field = _realize(vessel, sea, rng=None, seed=int(a["seed"]), n_components=int(a["n_components"])).surface
+            wave_field = realize(
+                vessel, sea, seed=int(a["seed"]), n_components=int(a["n_components"])
+            ).surface
     except LogFileError:
         pass
-    header = RunHeader(dofs=tuple(ds["dof"].values.tolist()), actuator_inputs=tuple(ds["actuator_input"].values.tolist()),
-                       points={str(p): (float(x), float(y)) for p, x, y in
-                               zip(ds["point"].values, ds["point_x"].values, ds["point_y"].values)},
-                       dt=float(ds.attrs["dt"]), attrs=dict(ds.attrs), config=meta["config"], mesh=mesh,
-                       wave_field=wave_field,
-                       reward_terms=tuple(ds["reward_term"].values.tolist()) if "reward" in ds else ())
+    header = RunHeader(
+        dofs=tuple(ds["dof"].values.tolist()),
+        actuator_inputs=tuple(ds["actuator_input"].values.tolist()),
+        points={
+            str(p): (float(x), float(y))
+            for p, x, y in zip(ds["point"].values, ds["point_x"].values, ds["point_y"].values)
+        },
+        dt=float(ds.attrs["dt"]),
+        attrs=dict(ds.attrs),
+        config=meta["config"],
+        mesh=mesh,
+        wave_field=wave_field,
+        reward_terms=tuple(ds["reward_term"].values.tolist()) if "reward" in ds else (),
+    )
     rec = RerunRecorder(rrd, spawn=spawn)
     try:
         rec.start(header)
         t = ds["time"].values
         for k0 in range(0, t.size, 2000):
-            block = {"time": t[k0:k0 + 2000]}
-            block.update({c: ds[c].values[k0:k0 + 2000] for c in CHANNELS})
+            block = {"time": t[k0 : k0 + 2000]}
+            block.update({c: ds[c].values[k0 : k0 + 2000] for c in CHANNELS})
             if "reward" in ds:
-                block["reward"] = ds["reward"].values[k0:k0 + 2000]
+                block["reward"] = ds["reward"].values[k0 : k0 + 2000]
             rec.write(block)
         if "msi" in ds:
             rec.finish({"msi": ds["msi"].values, "msdv": ds["msdv"].values})
@@ -245,11 +355,13 @@ def to_rerun(path, rrd=None, *, spawn: bool = False) -> None:
 
 def _mesh(path):
     """The hull mesh of the log's /vessel/hull message, or None."""
-    from mcap.reader import NonSeekingReader
+    from mcap.reader import NonSeekingReader  # the MCAP SDK, loaded when a log is read
 
     with open(path, "rb") as f:
         try:
-            for _, channel, message in NonSeekingReader(f).iter_messages(topics=["/vessel/hull"], log_time_order=False):
+            for _, channel, message in NonSeekingReader(f).iter_messages(
+                topics=["/vessel/hull"], log_time_order=False
+            ):
                 tri = json.loads(message.data)["entities"][0]["triangles"][0]
                 v = np.array([[p["x"], p["y"], p["z"]] for p in tri["points"]], float)
                 return v, np.array(tri["indices"], np.int64).reshape(-1, 3)

@@ -2,38 +2,33 @@
 
 :meth:`VesselModel.build` runs the hydrodynamics (:func:`seakeep.hydro.solve`) and the radiation
 fit (:func:`seakeep.retardation.fit_radiation`) and caches both on disk under a hash of every
-input, so that the second build of the same vessel is a file read. Where the radiation theory
+input (:mod:`seakeep.sim.hydrocache`), so that the second build of the same vessel is a file
+read. Where the radiation theory
 has no excitation of its own (the 2.5D theories) the excitation is STF's of the same hull,
 speed and headings — ``sources`` records which theory gave which part.
 """
 
 from __future__ import annotations
 
-import hashlib
-import json
 import math
-import os
 import warnings
-from dataclasses import dataclass, field
-from pathlib import Path
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 import xarray as xr
+from scipy.interpolate import RegularGridInterpolator
 
-from seakeep.conventions import dof_indices
-from seakeep.errors import InputError, check_option
-from seakeep.hydro import Hull, MassProperties, solve
-from seakeep.hydro.dataset import load, to_netcdf
-from seakeep.retardation import RadiationModel, fit_radiation, strip_speed_model
+from seakeep.conventions import dof_indices, encounter_frequency
+from seakeep.errors import InputError, SeakeepWarning, check_option
+from seakeep.hydro import Hull, MassProperties, default_mass_properties
+from seakeep.retardation import RadiationModel
+from seakeep.sim.actuators import default_trim_tabs
+from seakeep.sim.hydrocache import FrequencyGrid, cache_dir, hydro_and_fit
+from seakeep.sim.integrate import continuous_system
 
 __all__ = ["VesselModel", "default_vessel", "cache_dir"]
 
 THEORIES = ("2.5d-linear", "stf", "strip")
-
-
-def cache_dir() -> Path:
-    """Where built vessels are cached: ``$SEAKEEP_CACHE`` or ``~/.cache/seakeep``."""
-    return Path(os.environ.get("SEAKEEP_CACHE", Path.home() / ".cache" / "seakeep"))
 
 
 @dataclass(frozen=True)
@@ -88,11 +83,26 @@ class VesselModel:
     build_args: dict = field(default_factory=dict, repr=False)
 
     @classmethod
-    def build(cls, hull: Hull, *, mass: MassProperties, forward_speed: float, theory: str = "2.5d-linear",
-              dofs=("Heave", "Pitch"), headings=(math.pi,), omega=None, wave_omega=None, actuators=(),
-              roll_damping: float = 0.0, course_keeping: float | None = None, rho: float = 1025.0,
-              g: float = 9.81, fit_tol: float = 0.9999, cache: bool = True,
-              progress: bool = False) -> "VesselModel":
+    def build(
+        cls,
+        hull: Hull,
+        *,
+        mass: MassProperties,
+        forward_speed: float,
+        theory: str = "2.5d-linear",
+        dofs=("Heave", "Pitch"),
+        headings=(math.pi,),
+        omega=None,
+        wave_omega=None,
+        actuators=(),
+        roll_damping: float = 0.0,
+        course_keeping: float | None = None,
+        rho: float = 1025.0,
+        g: float = 9.81,
+        fit_tol: float = 0.9999,
+        cache: bool = True,
+        progress: bool = False,
+    ) -> "VesselModel":
         """Solve the hydrodynamics, fit the radiation model and assemble the vessel.
 
         Parameters
@@ -139,92 +149,58 @@ class VesselModel:
             raise InputError(f"forward_speed must be > 0 m/s; got {forward_speed!r}.")
         dofs = tuple(str(d) for d in dofs)
         dof_indices(dofs)
-        scale = math.sqrt(hull.length / g)
-        ww = np.geomspace(0.4, 3.8, 50) / scale if wave_omega is None else np.asarray(wave_omega, float)
-        # the radiation grid covers every encounter frequency of the wave grid (head seas the highest)
-        we_max = float(ww.max() + ww.max() ** 2 * u / g)
-        w = np.geomspace(0.3 / scale, 1.05 * we_max, 60) if omega is None else np.asarray(omega, float)
-        beta = np.unique(np.atleast_1d(np.asarray(headings, float)))  # increasing: the interpolation grid
-        key = _cache_key(hull, mass, u, theory, dofs, w, ww, beta, rho, g, fit_tol)
-        folder = cache_dir() / key
-        ds = model = None
-        if cache and (folder / "hydro.nc").exists() and (folder / "radiation.nc").exists():
-            ds = load(folder / "hydro.nc")
-            with xr.open_dataset(folder / "radiation.nc") as f:
-                model = RadiationModel.from_dataset(f.load())
-        if ds is None:
-            with warnings.catch_warnings():
-                # the 2.5D theory's τ ≤ 1/4 frequencies are in ds.valid, and the fit gives them no weight
-                warnings.filterwarnings("ignore", message=r".*tau = omega U / g.*")
-                ds = solve(hull, forward_speed=u, omega=w, wave_omega=ww, wave_direction=beta, theory=theory,
-                           rho=rho, g=g, dofs=dofs, progress=progress)
-            if theory == "stf":
-                # STF at speed from zero-speed kernels and its exact speed operators (causal)
-                rest = solve(hull, forward_speed=0.0, omega=w, theory="stf", rho=rho, g=g, dofs=dofs,
-                             keep_sections=True)
-                model = strip_speed_model(rest, forward_speed=u, tol=fit_tol, max_order=40)
-            else:
-                model = fit_radiation(ds, tol=fit_tol, max_order=40)
-            if cache:
-                folder.mkdir(parents=True, exist_ok=True)
-                to_netcdf(ds, folder / "hydro.nc")
-                model.to_dataset().to_netcdf(folder / "radiation.nc")
-        idx = list(dof_indices(dofs))
-        mm = mass.mass_matrix[np.ix_(idx, idx)]
-        c = ds["hydrostatic_stiffness"].values.copy()
-        if not ds.attrs.get("stiffness_includes_gravity", 0):
-            c = c + mass.gravity_stiffness(g)[np.ix_(idx, idx)]
-        cdamp = np.zeros_like(c)
-        if course_keeping is not None:
-            tc = float(course_keeping)
-            if not (math.isfinite(tc) and tc > 0):
-                raise InputError(f"course_keeping is a period in seconds > 0; got {course_keeping!r}.")
-            for name in ("Sway", "Yaw"):
-                if name in dofs:
-                    k = dofs.index(name)
-                    m_k = mm[k, k] + model.added_mass_inf[k, k]
-                    c[k, k] += m_k * (2 * math.pi / tc) ** 2
-                    cdamp[k, k] += 2 * 0.7 * math.sqrt(m_k * m_k * (2 * math.pi / tc) ** 2)
-        sources = {"radiation": theory, "excitation": "stf",
-                   "fit": f"{model.report.n_poles} poles, R² diagonal >= "
-                          f"{min(np.nanmin(np.diag(model.report.r2_added_mass)), np.nanmin(np.diag(model.report.r2_damping))):.4f}"}
-        vessel = cls(dofs=dofs, forward_speed=u, mass_matrix=mm, stiffness=c, radiation=model, hydro=ds,
-                     mass_properties=mass, actuators=tuple(actuators), roll_damping=float(roll_damping),
-                     sources=sources, length=float(hull.length), course_damping=cdamp, hull=hull,
-                     build_args={"kind": "build", "hull": hull.name, "forward_speed": u, "theory": theory,
-                                 "dofs": list(dofs), "headings": [float(b) for b in beta],
-                                 "roll_damping": float(roll_damping), "course_keeping": course_keeping,
-                                 "fit_tol": fit_tol})
-        if course_keeping is not None:
-            sources["course_keeping"] = f"sway and yaw springs and dampers, period {float(course_keeping):g} s, 0.7 critical"
+        grid = FrequencyGrid.of(hull, u, omega=omega, wave_omega=wave_omega, headings=headings, g=g)
+        ds, model = hydro_and_fit(
+            hull, mass, u, theory, dofs, grid, rho=rho, g=g, fit_tol=fit_tol, cache=cache, progress=progress
+        )
+        mm, c, cdamp = _matrices(ds, mass, model, dofs, g=g, course_keeping=course_keeping)
+        sources = _sources(theory, model, course_keeping)
+        vessel = cls(
+            dofs=dofs,
+            forward_speed=u,
+            mass_matrix=mm,
+            stiffness=c,
+            radiation=model,
+            hydro=ds,
+            mass_properties=mass,
+            actuators=tuple(actuators),
+            roll_damping=float(roll_damping),
+            sources=sources,
+            length=float(hull.length),
+            course_damping=cdamp,
+            hull=hull,
+            build_args={
+                "kind": "build",
+                "hull": hull.name,
+                "forward_speed": u,
+                "theory": theory,
+                "dofs": list(dofs),
+                "headings": [float(b) for b in grid.headings],
+                "roll_damping": float(roll_damping),
+                "course_keeping": course_keeping,
+                "fit_tol": fit_tol,
+            },
+        )
         growth = vessel.max_growth_rate()
         sources["max_growth_rate"] = growth
         if growth > 0:
-            from seakeep.errors import SeakeepWarning
-
-            cause = ("with sway and yaw and nothing to keep the course (no rudder or autopilot in the model), a "
-                     "directionally unstable hull drifts off — add course keeping, or simulate heave and pitch"
-                     if {"Sway", "Yaw"} & set(dofs) else
-                     "the ordinary strip method's coefficients at speed fit no causal model: use theory='stf' or "
-                     "'2.5d-linear'" if theory == "strip" else "check the fit report (vessel.radiation.report)")
-            warnings.warn(
-                f"the Cummins system of this vessel is unstable: an eigenvalue with real part {growth:.3g} 1/s > 0 "
-                f"({theory} radiation at U = {u:.3g} m/s, fit passivity margin {model.report.passivity_margin:.3g}); "
-                f"a simulation will grow without bound. {cause}.", SeakeepWarning, stacklevel=2)
+            _warn_unstable(growth, theory=theory, u=u, model=model, dofs=dofs)
         return vessel
 
     def max_growth_rate(self) -> float:
         """Largest real part [1/s] of the eigenvalues of the continuous Cummins system (with the
         memory): < 0 for a vessel whose free motions decay."""
-        from seakeep.sim.integrate import continuous_system
-
         a, _ = continuous_system(self)
         return float(np.linalg.eigvals(a).real.max())
 
     # -- frequency domain, the same model ---------------------------------------------------
     def damping_matrix_extra(self) -> np.ndarray:
         """The viscous roll damping and the course keeping's damping, (n, n)."""
-        b = np.zeros((len(self.dofs),) * 2) if self.course_damping is None else np.array(self.course_damping, float)
+        b = (
+            np.zeros((len(self.dofs),) * 2)
+            if self.course_damping is None
+            else np.array(self.course_damping, float)
+        )
         if self.roll_damping and "Roll" in self.dofs:
             i = self.dofs.index("Roll")
             b[i, i] = self.roll_damping
@@ -239,28 +215,37 @@ class VesselModel:
         ww = x["wave_omega"].values
         bb = x["wave_direction"].values
         if wq.min() < ww[0] * (1 - 1e-9) or wq.max() > ww[-1] * (1 + 1e-9):
-            raise InputError(f"wave frequencies {wq.min():.4g}-{wq.max():.4g} rad/s outside the excitation data "
-                             f"{ww[0]:.4g}-{ww[-1]:.4g} rad/s; build the vessel with a wider wave_omega.")
+            raise InputError(
+                f"wave frequencies {wq.min():.4g}-{wq.max():.4g} rad/s outside the excitation data "
+                f"{ww[0]:.4g}-{ww[-1]:.4g} rad/s; build the vessel with a wider wave_omega."
+            )
         vals = x.values  # (Ω, D, n)
         if bb.size == 1:
             if not np.allclose(np.angle(np.exp(1j * (bq - bb[0]))), 0.0, atol=1e-9):
-                raise InputError(f"the excitation is known at β = {bb[0]:.4g} rad only; got directions "
-                                 f"{np.unique(bq)}; build the vessel with headings that cover them.")
+                raise InputError(
+                    f"the excitation is known at β = {bb[0]:.4g} rad only; got directions "
+                    f"{np.unique(bq)}; build the vessel with headings that cover them."
+                )
             per = vals[:, 0, :]
-            return np.stack([np.interp(wq, ww, per[:, k].real) + 1j * np.interp(wq, ww, per[:, k].imag)
-                             for k in range(per.shape[1])], axis=1)
-        from scipy.interpolate import RegularGridInterpolator
-
+            return np.stack(
+                [
+                    np.interp(wq, ww, per[:, k].real) + 1j * np.interp(wq, ww, per[:, k].imag)
+                    for k in range(per.shape[1])
+                ],
+                axis=1,
+            )
         # directions onto the grid's turn [bb0, bb0 + 2π); periodic when the grid closes the circle
         bq = bb[0] + np.mod(bq - bb[0], 2 * math.pi)
         closes = bb[-1] - bb[0] >= 2 * math.pi - 1e-9
         if closes:
             bq = np.where(bq > bb[-1], bq - 2 * math.pi, bq)
         elif bq.max() > bb[-1] + 1e-9:
-            raise InputError(f"wave directions up to {math.degrees(float(bq.max())):.4g} deg (taken onto "
-                             f"[{math.degrees(bb[0]):.4g}, {math.degrees(bb[0]) + 360:.4g}) deg) lie outside the "
-                             f"excitation headings {np.round(np.degrees(bb), 4).tolist()} deg; build the vessel with "
-                             "headings that cover the sea's spread.")
+            raise InputError(
+                f"wave directions up to {math.degrees(float(bq.max())):.4g} deg (taken onto "
+                f"[{math.degrees(bb[0]):.4g}, {math.degrees(bb[0]) + 360:.4g}) deg) lie outside the "
+                f"excitation headings {np.round(np.degrees(bb), 4).tolist()} deg; build the vessel with "
+                "headings that cover the sea's spread."
+            )
         bq = np.clip(bq, bb[0], bb[-1])
         out = np.zeros((wq.size, vals.shape[2]), complex)
         for k in range(vals.shape[2]):
@@ -272,8 +257,6 @@ class VesselModel:
     def rao(self, wave_omega, wave_direction) -> xr.DataArray:
         """The frequency-domain RAO of this model (its fitted A(ω), B(ω), C∞ and the same
         excitation): (wave_omega, wave_direction, dof), complex, e^{+iω_e t}."""
-        from seakeep.conventions import encounter_frequency
-
         w = np.atleast_1d(np.asarray(wave_omega, float))
         b = np.atleast_1d(np.asarray(wave_direction, float))
         g = float(self.hydro["g"])
@@ -285,9 +268,17 @@ class VesselModel:
             x = self.excitation(w, np.full(w.size, bj))
             for i, wi in enumerate(we):
                 out[i, j] = np.linalg.solve(self.impedance(wi), x[i])
-        return xr.DataArray(out, dims=("wave_omega", "wave_direction", "dof"),
-                            coords={"wave_omega": w, "wave_direction": b, "dof": list(self.dofs),
-                                    "encounter_omega": (("wave_omega", "wave_direction"), we_all)}, name="rao")
+        return xr.DataArray(
+            out,
+            dims=("wave_omega", "wave_direction", "dof"),
+            coords={
+                "wave_omega": w,
+                "wave_direction": b,
+                "dof": list(self.dofs),
+                "encounter_omega": (("wave_omega", "wave_direction"), we_all),
+            },
+            name="rao",
+        )
 
     def impedance(self, omega_e: float) -> np.ndarray:
         """−ω_e² (M + A(ω_e)) + iω_e B(ω_e) + C of the fitted model at a signed ω_e [rad/s]
@@ -297,51 +288,111 @@ class VesselModel:
         if we == 0.0:  # the static limit: the speed's stiffness C∞ stays (A's −C∞/ω² times −ω²)
             return self.stiffness + r.stiffness_inf
         a, b = r.frequency_response(np.array([abs(we)]))
-        return (-we**2 * (self.mass_matrix + a[0]) + 1j * we * (b[0] + self.damping_matrix_extra())
-                + self.stiffness)
+        return (
+            -(we**2) * (self.mass_matrix + a[0])
+            + 1j * we * (b[0] + self.damping_matrix_extra())
+            + self.stiffness
+        )
 
 
-#: Bumped when what the cache holds for the same inputs changes (2: STF by speed operators).
-CACHE_LAYOUT = 2
+def _matrices(ds, mass, model, dofs, *, g, course_keeping) -> tuple:
+    """(mass (n, n), restoring (n, n), course-keeping damping (n, n)) of the simulated DOFs."""
+    idx = list(dof_indices(dofs))
+    mm = mass.mass_matrix[np.ix_(idx, idx)]
+    c = ds["hydrostatic_stiffness"].values.copy()
+    if not ds.attrs.get("stiffness_includes_gravity", 0):
+        c = c + mass.gravity_stiffness(g)[np.ix_(idx, idx)]
+    cdamp = np.zeros_like(c)
+    if course_keeping is not None:
+        tc = float(course_keeping)
+        if not (math.isfinite(tc) and tc > 0):
+            raise InputError(f"course_keeping is a period in seconds > 0; got {course_keeping!r}.")
+        for name in ("Sway", "Yaw"):
+            if name in dofs:
+                k = dofs.index(name)
+                m_k = mm[k, k] + model.added_mass_inf[k, k]
+                c[k, k] += m_k * (2 * math.pi / tc) ** 2
+                cdamp[k, k] += 2 * 0.7 * math.sqrt(m_k * m_k * (2 * math.pi / tc) ** 2)
+    return mm, c, cdamp
 
 
-def _cache_key(hull, mass, u, theory, dofs, w, ww, beta, rho, g, fit_tol) -> str:
-    import seakeep
+def _sources(theory, model, course_keeping) -> dict:
+    """Which theory gave which part, and the fit's size and quality."""
+    r2 = min(np.nanmin(np.diag(model.report.r2_added_mass)), np.nanmin(np.diag(model.report.r2_damping)))
+    sources = {
+        "radiation": theory,
+        "excitation": "stf",
+        "fit": f"{model.report.n_poles} poles, R² diagonal >= {r2:.4f}",
+    }
+    if course_keeping is not None:
+        sources["course_keeping"] = (
+            f"sway and yaw springs and dampers, period {float(course_keeping):g} s, 0.7 critical"
+        )
+    return sources
 
-    h = hashlib.sha256()
-    for s in hull.sections:
-        h.update(np.asarray([s.x, s.deck], float).tobytes())
-        h.update(np.asarray(s.y, float).tobytes())
-        h.update(np.asarray(s.z, float).tobytes())
-    h.update(np.asarray(mass.mass_matrix, float).tobytes())
-    h.update(json.dumps([seakeep.__version__, CACHE_LAYOUT, u, theory, list(dofs), rho, g, fit_tol]).encode())
-    for a in (w, ww, beta):
-        h.update(np.asarray(a, float).tobytes())
-    return h.hexdigest()[:24]
+
+def _warn_unstable(growth, *, theory, u, model, dofs) -> None:
+    cause = (
+        "with sway and yaw and nothing to keep the course (no rudder or autopilot in the model), a "
+        "directionally unstable hull drifts off — add course keeping, or simulate heave and pitch"
+        if {"Sway", "Yaw"} & set(dofs)
+        else "the ordinary strip method's coefficients at speed fit no causal model: use theory='stf' or "
+        "'2.5d-linear'"
+        if theory == "strip"
+        else "check the fit report (vessel.radiation.report)"
+    )
+    warnings.warn(
+        f"the Cummins system of this vessel is unstable: an eigenvalue with real part {growth:.3g} 1/s > 0 "
+        f"({theory} radiation at U = {u:.3g} m/s, fit passivity margin {model.report.passivity_margin:.3g}); "
+        f"a simulation will grow without bound. {cause}.",
+        SeakeepWarning,
+        stacklevel=4,
+    )
 
 
 #: Full-scale factor of the built-in vessel: the seed's 2 m model × 20 → a 40 m craft.
 DEFAULT_SCALE = 20.0
 
 
-def default_vessel(*, forward_speed: float, theory: str = "2.5d-linear", dofs=("Heave", "Pitch"),
-                   headings=(math.pi,), tabs: bool = True, course_keeping: float | None = None, cache: bool = True,
-                   progress: bool = False) -> VesselModel:
+def default_vessel(
+    *,
+    forward_speed: float,
+    theory: str = "2.5d-linear",
+    dofs=("Heave", "Pitch"),
+    headings=(math.pi,),
+    tabs: bool = True,
+    course_keeping: float | None = None,
+    cache: bool = True,
+    progress: bool = False,
+) -> VesselModel:
     """The built-in fast vessel at full scale: the seed's model (Table 1) Froude-scaled by 20 to a
-    40 m craft (:func:`seakeep.hydro.forms.default_hull`), its documented mass properties
+    40 m craft (:func:`seakeep.hydro.Hull.default`), its documented mass properties
     (:func:`seakeep.hydro.default_mass_properties`) and a pair of transom trim tabs
     (:func:`seakeep.sim.actuators.default_trim_tabs`)."""
-    from seakeep.hydro import default_mass_properties
-    from seakeep.sim.actuators import default_trim_tabs
-
     hull = Hull.default(scale=DEFAULT_SCALE)
     mass = default_mass_properties(scale=DEFAULT_SCALE)
     acts = (default_trim_tabs(hull),) if tabs else ()
-    v = VesselModel.build(hull, mass=mass, forward_speed=forward_speed, theory=theory, dofs=dofs,
-                          headings=headings, actuators=acts, course_keeping=course_keeping, cache=cache,
-                          progress=progress)
-    from dataclasses import replace
-
-    return replace(v, build_args={"kind": "default_vessel", "forward_speed": float(forward_speed), "theory": theory,
-                                  "dofs": list(dofs), "headings": [float(b) for b in headings], "tabs": bool(tabs),
-                                  "course_keeping": course_keeping})
+    v = VesselModel.build(
+        hull,
+        mass=mass,
+        forward_speed=forward_speed,
+        theory=theory,
+        dofs=dofs,
+        headings=headings,
+        actuators=acts,
+        course_keeping=course_keeping,
+        cache=cache,
+        progress=progress,
+    )
+    return replace(
+        v,
+        build_args={
+            "kind": "default_vessel",
+            "forward_speed": float(forward_speed),
+            "theory": theory,
+            "dofs": list(dofs),
+            "headings": [float(b) for b in headings],
+            "tabs": bool(tabs),
+            "course_keeping": course_keeping,
+        },
+    )

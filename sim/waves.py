@@ -25,15 +25,16 @@ from __future__ import annotations
 
 import functools
 import math
+import warnings
 from dataclasses import dataclass
 
 import numpy as np
 from scipy.integrate import trapezoid
 
 from seakeep.conventions import wavenumber
-from seakeep.errors import InputError, check_option
+from seakeep.errors import InputError, SeakeepWarning
 
-__all__ = ["Sea", "WaveRealization", "pierson_moskowitz", "jonswap", "spreading"]
+__all__ = ["Sea", "WaveRealization", "pierson_moskowitz", "jonswap", "spreading", "realize"]
 
 
 def _positive(**kw):
@@ -168,26 +169,55 @@ class Sea:
     depth: float = math.inf
 
     @classmethod
-    def regular(cls, *, amplitude: float, omega: float, direction: float = math.pi, depth: float = math.inf) -> "Sea":
+    def regular(
+        cls, *, amplitude: float, omega: float, direction: float = math.pi, depth: float = math.inf
+    ) -> "Sea":
         """A regular wave of amplitude [m], frequency ω [rad/s] and direction β [rad]."""
         _positive(amplitude=amplitude, omega=omega)
-        return cls(kind="regular", amplitude=float(amplitude), omega=float(omega), direction=float(direction),
-                   depth=float(depth))
+        return cls(
+            kind="regular",
+            amplitude=float(amplitude),
+            omega=float(omega),
+            direction=float(direction),
+            depth=float(depth),
+        )
 
     @classmethod
-    def jonswap(cls, *, hs: float, tp: float, gamma: float = 3.3, direction: float = math.pi,
-                spreading: float | None = None, depth: float = math.inf) -> "Sea":
+    def jonswap(
+        cls,
+        *,
+        hs: float,
+        tp: float,
+        gamma: float = 3.3,
+        direction: float = math.pi,
+        spreading: float | None = None,
+        depth: float = math.inf,
+    ) -> "Sea":
         """JONSWAP sea of significant height Hs [m], peak period Tp [s]; cos-2s spreading
         exponent ``spreading`` (None: long-crested)."""
         _positive(hs=hs, tp=tp, gamma=gamma)
         if spreading is not None:
             _positive(spreading=spreading)
-        return cls(kind="jonswap", hs=float(hs), tp=float(tp), gamma=float(gamma), direction=float(direction),
-                   spreading=spreading, depth=float(depth))
+        return cls(
+            kind="jonswap",
+            hs=float(hs),
+            tp=float(tp),
+            gamma=float(gamma),
+            direction=float(direction),
+            spreading=spreading,
+            depth=float(depth),
+        )
 
     @classmethod
-    def pierson_moskowitz(cls, *, hs: float, tp: float, direction: float = math.pi, spreading: float | None = None,
-                          depth: float = math.inf) -> "Sea":
+    def pierson_moskowitz(
+        cls,
+        *,
+        hs: float,
+        tp: float,
+        direction: float = math.pi,
+        spreading: float | None = None,
+        depth: float = math.inf,
+    ) -> "Sea":
         """ITTC–Bretschneider sea (JONSWAP with γ = 1)."""
         return cls.jonswap(hs=hs, tp=tp, gamma=1.0, direction=direction, spreading=spreading, depth=depth)
 
@@ -205,9 +235,18 @@ class Sea:
         lo, hi = _range_of_peak(float(self.gamma))  # the range scales with ω_p
         return lo * wp, hi * wp
 
-    def realize(self, *, forward_speed: float, rng: np.random.Generator | None = None, seed: int | None = None,
-                n_components: int = 200, omega_range=None, random_amplitudes: bool = False,
-                direction_range=None, g: float = 9.81) -> WaveRealization:
+    def realize(
+        self,
+        *,
+        forward_speed: float,
+        rng: np.random.Generator | None = None,
+        seed: int | None = None,
+        n_components: int = 200,
+        omega_range=None,
+        random_amplitudes: bool = False,
+        direction_range=None,
+        g: float = 9.81,
+    ) -> WaveRealization:
         """Draw a realization: ``n_components`` frequencies, one in each of equal bins over
         ``omega_range`` (default :meth:`frequency_range`), placed at random inside its bin (so
         that the record does not repeat), amplitudes √(2 S Δω) — or Rayleigh-distributed with
@@ -223,16 +262,27 @@ class Sea:
             raise InputError(f"forward_speed must be finite; got {forward_speed!r}.")
         if self.kind == "regular":
             k = float(wavenumber(self.omega, g=g, depth=self.depth))
-            return WaveRealization(omega=[self.omega], direction=[self.direction], amplitude=[self.amplitude],
-                                   phase=[0.0], wavenumber=[k], forward_speed=u, g=g)
+            return WaveRealization(
+                omega=[self.omega],
+                direction=[self.direction],
+                amplitude=[self.amplitude],
+                phase=[0.0],
+                wavenumber=[k],
+                forward_speed=u,
+                g=g,
+            )
         if rng is None:
             if seed is None:
-                raise InputError("give rng= (numpy.random.Generator) or seed= so that the sea can be reproduced.")
+                raise InputError(
+                    "give rng= (numpy.random.Generator) or seed= so that the sea can be reproduced."
+                )
             rng = np.random.default_rng(seed)
         n = int(n_components)
         if n < 1:
             raise InputError(f"n_components must be >= 1; got {n_components!r}.")
-        lo, hi = self.frequency_range() if omega_range is None else (float(omega_range[0]), float(omega_range[1]))
+        lo, hi = (
+            self.frequency_range() if omega_range is None else (float(omega_range[0]), float(omega_range[1]))
+        )
         if not (0 < lo < hi):
             raise InputError(f"omega_range must be 0 < lo < hi; got {lo!r}, {hi!r}.")
         edges = np.linspace(lo, hi, n + 1)
@@ -255,4 +305,88 @@ class Sea:
             cdf = (cdf - cdf[0]) / (cdf[-1] - cdf[0])
             beta = self.direction + np.interp(rng.uniform(size=n), cdf, th)
         k = wavenumber(w, g=g, depth=self.depth)
-        return WaveRealization(omega=w, direction=beta, amplitude=amp, phase=phase, wavenumber=k, forward_speed=u, g=g)
+        return WaveRealization(
+            omega=w, direction=beta, amplitude=amp, phase=phase, wavenumber=k, forward_speed=u, g=g
+        )
+
+
+def realize(vessel, sea, *, rng=None, seed=None, n_components: int = 200) -> WaveRealization:
+    """Draw ``sea`` for ``vessel`` over the part of its band the vessel's excitation covers (and
+    its spreading over the vessel's headings); warn, naming the share, when more than 1 % of the
+    sea's variance (or of the spreading) lies outside and is left out.
+
+    ``vessel`` is a :class:`~seakeep.sim.VesselModel` (its ``hydro`` dataset gives the
+    frequencies, headings and g, ``forward_speed`` the speed); ``rng`` or ``seed`` the draw, as
+    :meth:`Sea.realize`. Raises :class:`~seakeep.errors.InputError` for a finite-depth sea, a sea
+    outside the vessel's data, or a spread sea on a vessel with one heading.
+    """
+    g = float(vessel.hydro["g"])
+    if math.isfinite(sea.depth):
+        raise InputError(
+            f"the sea has a finite depth ({sea.depth:g} m) but the vessel's hydrodynamics are for deep "
+            "water; the wavenumbers, encounter frequencies and excitation would not match. Use "
+            "depth=math.inf (finite depth in the hydro stage is not there yet)."
+        )
+    if sea.kind == "regular":
+        return sea.realize(forward_speed=vessel.forward_speed, g=g)
+    band = _band(sea, vessel.hydro["wave_omega"].values)
+    drange = None
+    if sea.spreading is not None:
+        drange = _heading_range(sea, vessel.hydro["excitation_force"]["wave_direction"].values)
+    return sea.realize(
+        forward_speed=vessel.forward_speed,
+        rng=rng,
+        seed=seed,
+        n_components=n_components,
+        g=g,
+        omega_range=band,
+        direction_range=drange,
+    )
+
+
+def _band(sea, wq) -> tuple:
+    """The sea's frequency range cut to the data's ``wq``; warns when > 1 % of the variance is cut."""
+    lo, hi = sea.frequency_range()
+    a, b = max(lo, wq[0]), min(hi, wq[-1])
+    if not a < b:
+        raise InputError(
+            f"the sea ({lo:.3g}-{hi:.3g} rad/s) lies outside the vessel's excitation data "
+            f"({wq[0]:.3g}-{wq[-1]:.3g} rad/s); build the vessel with a wave_omega that covers it."
+        )
+    if (a, b) != (lo, hi):
+        grid = np.linspace(lo, hi, 4000)
+        s = sea.spectrum(grid)
+        lost = 1 - float(trapezoid(np.where((grid >= a) & (grid <= b), s, 0.0), grid) / trapezoid(s, grid))
+        if lost > 0.01:
+            warnings.warn(
+                f"{lost:.1%} of the sea's variance lies outside the vessel's excitation data "
+                f"({wq[0]:.3g}-{wq[-1]:.3g} rad/s) and is left out of the realization (threshold 1 %); "
+                "build the vessel with a wider wave_omega to keep it.",
+                SeakeepWarning,
+                stacklevel=4,
+            )
+    return a, b
+
+
+def _heading_range(sea, bb) -> tuple:
+    """(lo, hi) of the data's headings ``bb``; warns when > 1 % of the spreading lies outside."""
+    if bb.size < 2:
+        raise InputError(
+            "a spread sea needs the vessel's excitation at several headings; build it with "
+            "headings= spanning the spread (e.g. mean ± 90°)."
+        )
+    drange = (float(bb.min()), float(bb.max()))
+    th = np.linspace(-math.pi, math.pi, 20001)
+    d = spreading(th, s=sea.spreading)
+    rel = np.angle(np.exp(1j * (np.array(drange) - sea.direction)))
+    inside = (th >= rel.min()) & (th <= rel.max())
+    lost_d = 1 - float(trapezoid(np.where(inside, d, 0.0), th))
+    if lost_d > 0.01:
+        warnings.warn(
+            f"{lost_d:.1%} of the spreading lies outside the vessel's headings "
+            f"{np.round(np.degrees(bb), 3).tolist()} deg and is left out (threshold 1 %); build the "
+            "vessel with headings that cover the spread.",
+            SeakeepWarning,
+            stacklevel=4,
+        )
+    return drange

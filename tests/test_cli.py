@@ -15,8 +15,14 @@ def _run(*args, cwd=None, env=None):
     import os
 
     full = dict(os.environ, **(env or {}))
-    return subprocess.run([sys.executable, "-m", "seakeep", *args], capture_output=True, text=True, cwd=cwd,
-                          timeout=300, env=full)
+    return subprocess.run(
+        [sys.executable, "-m", "seakeep", *args],
+        capture_output=True,
+        text=True,
+        cwd=cwd,
+        timeout=300,
+        env=full,
+    )
 
 
 def test_hull_default_json_has_table_1_particulars():
@@ -54,7 +60,9 @@ def test_demo_writes_the_default_hull(tmp_path):
     assert res.returncode == 0, res.stderr
     back = Hull.from_file(tmp_path / "demo" / "hull.toml")
     ref = Hull.default()
-    assert hydrostatics(back).displacement_volume == pytest.approx(hydrostatics(ref).displacement_volume, rel=1e-14)
+    assert hydrostatics(back).displacement_volume == pytest.approx(
+        hydrostatics(ref).displacement_volume, rel=1e-14
+    )
     rep = json.loads((tmp_path / "demo" / "hull.json").read_text())
     assert rep["block_coefficient"] == pytest.approx(0.396, rel=0.01)
     assert (tmp_path / "demo" / "hull.png").stat().st_size > 10_000
@@ -80,7 +88,10 @@ def test_demo_writes_the_default_hull(tmp_path):
     # the ride-control comparison on the demo's sea: LQR and MPC lines, each below passive
     import re
 
-    changes = {m.group(1): float(m.group(2)) for m in re.finditer(r"^(lqr|mpc)\s.*\(([+-][\d.]+) %\)$", res.stdout, re.M)}
+    changes = {
+        m.group(1): float(m.group(2))
+        for m in re.finditer(r"^(lqr|mpc)\s.*\(([+-][\d.]+) %\)$", res.stdout, re.M)
+    }
     assert set(changes) == {"lqr", "mpc"} and all(c < -5.0 for c in changes.values()), changes
 
 
@@ -113,9 +124,11 @@ seed = 3
         assert run.attrs["seed"] == 3 and run.sizes["time"] == 2401
     # a fixed tab setting and chosen outputs: the tabs reach 5°, the file holds what was asked
     base = cfg.read_text()
-    cfg.write_text(base + '\n[controller]\nkind = "fixed"\ndeflection_deg = 5.0\n\n[outputs]\n'
-                   'variables = ["position", "actuator", "vertical_acceleration"]\n'
-                   'points = { helm = [8.0, 0.0], bow = [16.0, 0.0] }\n')
+    cfg.write_text(
+        base + '\n[controller]\nkind = "fixed"\ndeflection_deg = 5.0\n\n[outputs]\n'
+        'variables = ["position", "actuator", "vertical_acceleration"]\n'
+        "points = { helm = [8.0, 0.0], bow = [16.0, 0.0] }\n"
+    )
     res = _run("simulate", str(cfg), "-o", str(tmp_path / "tabs.nc"), env=env)
     assert res.returncode == 0, res.stderr
     with xr.open_dataset(tmp_path / "tabs.nc") as run:
@@ -134,8 +147,10 @@ def test_simulate_takes_a_hull_file(tmp_path):
     """[vessel] hull = offsets file with vcg: the run is of that hull (its length sets Fn)."""
     Hull.default(scale=10).to_file(tmp_path / "h.toml")
     cfg = tmp_path / "run.toml"
-    cfg.write_text('[vessel]\nhull = "h.toml"\nvcg = 0.3\nfn = 0.57\n\n[sea]\nkind = "jonswap"\nhs = 1.0\n'
-                   'tp = 8.0\n\n[run]\nduration = 60.0\ndt = 0.05\nseed = 2\n')
+    cfg.write_text(
+        '[vessel]\nhull = "h.toml"\nvcg = 0.3\nfn = 0.57\n\n[sea]\nkind = "jonswap"\nhs = 1.0\n'
+        "tp = 8.0\n\n[run]\nduration = 60.0\ndt = 0.05\nseed = 2\n"
+    )
     res = _run("simulate", str(cfg), env={"SEAKEEP_CACHE": str(tmp_path / "cache")})
     assert res.returncode == 0, res.stderr
     assert "L = 20 m" in res.stdout and "Heave" in res.stdout
@@ -170,15 +185,33 @@ def test_hydro_writes_a_dataset_that_loads_back(tmp_path):
     from seakeep.hydro import load
 
     out, fig = tmp_path / "w.nc", tmp_path / "w.png"
-    res = _run("hydro", "--wigley", "2", "0.2", "0.125", "--fn", "0.3", "--heading-deg", "180", "135",
-               "--n-omega", "12", "-o", str(out), "--plot", str(fig), "--quiet")
+    res = _run(
+        "hydro",
+        "--wigley",
+        "2",
+        "0.2",
+        "0.125",
+        "--fn",
+        "0.3",
+        "--heading-deg",
+        "180",
+        "135",
+        "--n-omega",
+        "12",
+        "-o",
+        str(out),
+        "--plot",
+        str(fig),
+        "--quiet",
+    )
     assert res.returncode == 0, res.stderr
     ds = load(out)
     u = 0.3 * (9.81 * 2.0) ** 0.5
     assert float(ds.forward_speed) == pytest.approx(u)
     w0 = ds.wave_omega.values
     assert ds.encounter_omega.sel(wave_direction=3.141592653589793, method="nearest").values == pytest.approx(
-        w0 + w0**2 * u / 9.81)
+        w0 + w0**2 * u / 9.81
+    )
     assert ds.excitation_force.shape == (12, 2, 5)
     assert fig.read_bytes()[:4] == b"\x89PNG"
 
@@ -197,8 +230,10 @@ def test_simulate_logs_and_replay_reads_converts_and_resimulates(tmp_path):
     --resimulate bit-identical (a 60 s controlled run); a truncated log is read with the loss
     said; random bytes get a one-line error."""
     cfg = tmp_path / "run.toml"
-    cfg.write_text('[vessel]\nfn = 0.57\n\n[sea]\nkind = "jonswap"\nhs = 2.0\ntp = 10.0\n\n'
-                   '[run]\nduration = 60.0\ndt = 0.05\nseed = 5\n\n[controller]\nkind = "fixed"\ndeflection_deg = 6.0\n')
+    cfg.write_text(
+        '[vessel]\nfn = 0.57\n\n[sea]\nkind = "jonswap"\nhs = 2.0\ntp = 10.0\n\n'
+        '[run]\nduration = 60.0\ndt = 0.05\nseed = 5\n\n[controller]\nkind = "fixed"\ndeflection_deg = 6.0\n'
+    )
     env = {"SEAKEEP_CACHE": str(tmp_path / "cache"), "CI": "true"}
     log, rrd = tmp_path / "run.mcap", tmp_path / "run.rrd"
     res = _run("simulate", str(cfg), "--mcap", str(log), "--rrd", str(rrd), "--quiet", env=env)

@@ -23,14 +23,16 @@ def _component(path, entity, component, static=False):
     from rerun.chunk import RrdReader
 
     times, rows = [], []
-    for ch in RrdReader(str(path)).store().stream().filter(content=entity, components=component, is_static=static):
+    for ch in (
+        RrdReader(str(path)).store().stream().filter(content=entity, components=component, is_static=static)
+    ):
         rb = ch.to_record_batch()
         col = rb.column(component)
         offs = col.offsets.to_numpy()
         inner = col.flatten()
         width = getattr(inner.type, "list_size", 1)
         vals = (inner.flatten() if width > 1 else inner).to_numpy(zero_copy_only=False).reshape(-1, width)
-        rows += [vals[offs[i]:offs[i + 1]] for i in range(len(offs) - 1)]
+        rows += [vals[offs[i] : offs[i + 1]] for i in range(len(offs) - 1)]
         if not static:
             times.append(rb.column("time").cast("int64").to_numpy())
     if not static:
@@ -41,9 +43,13 @@ def _component(path, entity, component, static=False):
 
 def _rotation(q):
     x, y, z, w = q
-    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-                     [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-                     [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
+    return np.array(
+        [
+            [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+            [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+            [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
+        ]
+    )
 
 
 def draw(rrd, out, at: float) -> Path:
@@ -66,9 +72,18 @@ def draw(rrd, out, at: float) -> Path:
     wave = np.asarray(wv[kw], float)
     fig = plt.figure(figsize=(12, 5))
     ax = fig.add_subplot(1, 2, 1, projection="3d")
-    ax.plot_trisurf(wave[:, 0], wave[:, 1], wave[:, 2], triangles=np.asarray(wtri[0]), color="tab:blue", alpha=0.55,
-                    linewidth=0)
-    ax.plot_trisurf(hull[:, 0], hull[:, 1], hull[:, 2], triangles=np.asarray(ht[0]), color="tab:orange", linewidth=0)
+    ax.plot_trisurf(
+        wave[:, 0],
+        wave[:, 1],
+        wave[:, 2],
+        triangles=np.asarray(wtri[0]),
+        color="tab:blue",
+        alpha=0.55,
+        linewidth=0,
+    )
+    ax.plot_trisurf(
+        hull[:, 0], hull[:, 1], hull[:, 2], triangles=np.asarray(ht[0]), color="tab:orange", linewidth=0
+    )
     ax.set_box_aspect((60, 30, 12))
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
@@ -100,7 +115,14 @@ def main() -> int:
 
         rrd, at = Path(tempfile.mkdtemp()) / "view.rrd", 42.0
         vessel = default_vessel(forward_speed=0.57 * math.sqrt(9.81 * 40.0))
-        simulate(vessel, Sea.jonswap(hs=2.5, tp=10.0), duration=60.0, dt=0.05, seed=1, recorders=[RerunRecorder(rrd)])
+        simulate(
+            vessel,
+            Sea.jonswap(hs=2.5, tp=10.0),
+            duration=60.0,
+            dt=0.05,
+            seed=1,
+            recorders=[RerunRecorder(rrd)],
+        )
     print(f"wrote {draw(rrd, out, at)}")
     return 0
 

@@ -18,7 +18,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from seakeep.hydro import Hull, from_capytaine, solve  # noqa: E402
-from seakeep.hydro.section2d import solve_sections  # noqa: E402
+from seakeep.hydro.section2d.solver import solve_sections  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
 FIG = ROOT / "docs" / "figures"
@@ -46,8 +46,10 @@ def semicircle_figure():
         row = []
         for mode, m in (("heave", 1), ("sway", 0)):
             a, b = u.semicircle_coefficients(mode, nu)
-            row += [np.abs(s.added_mass[0, :, m, m] / (RHO * np.pi / 2) / a - 1).max(),
-                    np.abs(s.damping[0, :, m, m] / (RHO * w * np.pi / 2) / b - 1).max()]
+            row += [
+                np.abs(s.added_mass[0, :, m, m] / (RHO * np.pi / 2) / a - 1).max(),
+                np.abs(s.damping[0, :, m, m] / (RHO * w * np.pi / 2) / b - 1).max(),
+            ]
         print(f"| {n} | " + " | ".join(f"{100 * v:.2f} %" for v in row) + " |")
     for ax, (mode, m) in zip(axes, (("heave", 1), ("sway", 0))):
         a, b = u.semicircle_coefficients(mode, nu)
@@ -55,8 +57,22 @@ def semicircle_figure():
         ax.plot(nu, b, "k--", label="damping, multipole (oracle)")
         for n, mk in ((12, "o"), (48, "x")):
             s = sols[n]
-            ax.plot(nu, s.added_mass[0, :, m, m] / (RHO * np.pi / 2), mk, ms=4, mfc="none", label=f"added mass, BEM {n} panels")
-            ax.plot(nu, s.damping[0, :, m, m] / (RHO * w * np.pi / 2), mk, ms=4, mfc="none", label=f"damping, BEM {n} panels")
+            ax.plot(
+                nu,
+                s.added_mass[0, :, m, m] / (RHO * np.pi / 2),
+                mk,
+                ms=4,
+                mfc="none",
+                label=f"added mass, BEM {n} panels",
+            )
+            ax.plot(
+                nu,
+                s.damping[0, :, m, m] / (RHO * w * np.pi / 2),
+                mk,
+                ms=4,
+                mfc="none",
+                label=f"damping, BEM {n} panels",
+            )
         ax.set_xscale("log")
         ax.set_xlabel("ω²R/g")
         ax.set_ylabel("a/(ρπR²/2),  b/(ρωπR²/2)")
@@ -75,12 +91,27 @@ def irregular_figure():
     for lid, style in ((False, "r-"), (True, "k-")):
         s = solve_sections([contour], w, n_panels=32, lid=lid)
         for ax, m, name in ((axes[0], 1, "heave"), (axes[1], 0, "sway")):
-            ax.plot(nu, s.added_mass[0, :, m, m] / (RHO * b * t), style, lw=1.2 if lid else 0.8,
-                    label=f"{name} added mass, {'with' if lid else 'without'} lid")
-            ax.plot(nu, s.damping[0, :, m, m] / (RHO * w * b * t), style.replace("-", "--"), lw=1.2 if lid else 0.8,
-                    label=f"{name} damping, {'with' if lid else 'without'} lid")
+            ax.plot(
+                nu,
+                s.added_mass[0, :, m, m] / (RHO * b * t),
+                style,
+                lw=1.2 if lid else 0.8,
+                label=f"{name} added mass, {'with' if lid else 'without'} lid",
+            )
+            ax.plot(
+                nu,
+                s.damping[0, :, m, m] / (RHO * w * b * t),
+                style.replace("-", "--"),
+                lw=1.2 if lid else 0.8,
+                label=f"{name} damping, {'with' if lid else 'without'} lid",
+            )
     for ax in axes:
-        ax.axvline(0.5 * math.pi / math.tanh(math.pi * t / b), color="0.6", ls=":", label="1st interior eigenfrequency")
+        ax.axvline(
+            0.5 * math.pi / math.tanh(math.pi * t / b),
+            color="0.6",
+            ls=":",
+            label="1st interior eigenfrequency",
+        )
         ax.set_xlabel("ω²B/(2g)")
         ax.set_ylabel("a/(ρBT),  b/(ρωBT)")
         ax.legend(fontsize="x-small")

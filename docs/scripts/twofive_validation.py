@@ -1,8 +1,8 @@
 """Figures and tables of docs/validation.md §4 (linear 2.5D theory).
 
 Run from the repository root: ``python3 docs/scripts/twofive_validation.py [radiation|steady|plate]``
-(a few minutes for all). Writes docs/figures/twofive_sections_fn*.png (sectional heave added mass and damping of
-the default vessel at ω√(L/g) = 2.26, 4.97, 6.77, 2.5D linear beside STF: the linear-theory
+(a few minutes for all). Writes docs/figures/twofive_sections_fn*.png (sectional heave added mass and
+damping of the default vessel at ω√(L/g) = 2.26, 4.97, 6.77, 2.5D linear beside STF: the linear-theory
 curves of the seed's Fig. 6, with the paper's axes: X = −L/2 at the bow) and prints the
 convergence table under halving of the panels and the marching step.
 """
@@ -19,7 +19,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from seakeep.hydro import Hull, solve  # noqa: E402
-from seakeep.hydro.march import MarchSettings, march_radiation, radiation_coefficients  # noqa: E402
+from seakeep.hydro.twofive.grid import MarchSettings  # noqa: E402
+from seakeep.hydro.twofive.radiation import march_radiation, radiation_coefficients  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
 FIG = ROOT / "docs" / "figures"
@@ -32,8 +33,10 @@ def sections_figure(fn: float):
     length = hull.length
     u = fn * math.sqrt(G * length)
     w = np.array(ND) * math.sqrt(G / length)
-    res = {t: solve(hull, forward_speed=u, omega=w, theory=t, keep_sections=True, dofs=("Heave", "Pitch"))
-           for t in ("2.5d-linear", "stf")}
+    res = {
+        t: solve(hull, forward_speed=u, omega=w, theory=t, keep_sections=True, dofs=("Heave", "Pitch"))
+        for t in ("2.5d-linear", "stf")
+    }
     x_mid = 0.5 * (hull.x[0] + hull.x[-1])
     fig, axes = plt.subplots(2, 3, figsize=(13, 6.5), layout="constrained", sharex=True)
     for j, nd in enumerate(ND):
@@ -58,8 +61,14 @@ def sections_figure(fn: float):
         a = ds.added_mass.sel(influenced_dof="Heave", radiating_dof="Heave").values
         b = ds.radiation_damping.sel(influenced_dof="Heave", radiating_dof="Heave").values
         vol = hull.particulars["displacement_volume"]
-        print(f"| {fn} | {t} | " + " | ".join(f"{ai / (RHO * vol):.3f} / {bi / (RHO * vol) * math.sqrt(length / G):.3f}"
-                                              for ai, bi in zip(a, b)) + " |")
+        print(
+            f"| {fn} | {t} | "
+            + " | ".join(
+                f"{ai / (RHO * vol):.3f} / {bi / (RHO * vol) * math.sqrt(length / G):.3f}"
+                for ai, bi in zip(a, b)
+            )
+            + " |"
+        )
 
 
 def convergence_table():
@@ -72,7 +81,8 @@ def convergence_table():
     for n in (12, 24, 48, 96):  # the default step follows the first surface panel, ~ B/(2 n_body)
         r = march_radiation(hull, w, forward_speed=u, settings=MarchSettings(n_body=n))
         dx = r.x.size - 1
-        am, bm, *_ = radiation_coefficients(r, forward_speed=u, dofs=("Heave", "Pitch"))
+        rc = radiation_coefficients(r, dofs=("Heave", "Pitch"))
+        am, bm = rc.added_mass, rc.radiation_damping
         vals = (am[1, 0, 0], bm[1, 0, 0], am[1, 1, 1], bm[1, 1, 1])
         print(f"| {n} | {dx} | " + " | ".join(f"{v:.4g}" for v in vals) + " |")
         base = vals
@@ -89,15 +99,25 @@ def resistance_figure():
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.2), layout="constrained")
     print("\n| hull | Fn | 2.5D / Michell | slender / Michell |")
     print("|---|---|---|---|")
-    for ax, (name, hull) in zip(axes, (("strut L/B = 25, B/T = 0.16", Hull.wigley(length=1.0, beam=0.04, draft=0.25, n_stations=81)),
-                                       ("Wigley L/B = 10, B/T = 1.6", Hull.wigley(length=1.0, beam=0.1, draft=0.0625, n_stations=81)))):
+    for ax, (name, hull) in zip(
+        axes,
+        (
+            ("strut L/B = 25, B/T = 0.16", Hull.wigley(length=1.0, beam=0.04, draft=0.25, n_stations=81)),
+            ("Wigley L/B = 10, B/T = 1.6", Hull.wigley(length=1.0, beam=0.1, draft=0.0625, n_stations=81)),
+        ),
+    ):
         s_area = wetted_surface(hull)
         rows = []
         for fn in fns:
             u = fn * math.sqrt(G)
             q = 0.5 * 1000.0 * u * u * s_area
-            rows.append((solve_steady(hull, forward_speed=u, rho=1000.0).wave_resistance / q,
-                         slender_body_resistance(hull, u, rho=1000.0) / q, michell_resistance(hull, u, rho=1000.0) / q))
+            rows.append(
+                (
+                    solve_steady(hull, forward_speed=u, rho=1000.0).wave_resistance / q,
+                    slender_body_resistance(hull, u, rho=1000.0) / q,
+                    michell_resistance(hull, u, rho=1000.0) / q,
+                )
+            )
         r = np.array(rows) * 1e3
         ax.plot(fns, r[:, 2], "k-", label="Michell (thin ship)")
         ax.plot(fns, r[:, 1], "b--", label="slender-body integral (2.5D thin limit)")
@@ -136,9 +156,12 @@ def steady_default_figure():
     fig.suptitle("default vessel, Fn = 1.14, trim 1.62° stern down")
     fig.savefig(FIG / "twofive_steady_default.png", dpi=110)
     plt.close(fig)
-    print(f"\ndefault vessel Fn 1.14, trim 1.62 deg: max wave elevation {flow.wave_profile[1].max() / hull.draft:.2f} T "
-          f"(measured about 0.7 T, seed Fig. 4), F3 = {flow.vertical_force:.3g} N, M5 = {flow.pitch_moment:.3g} N m, "
-          f"R_w = {flow.wave_resistance:.3g} N")
+    print(
+        "\ndefault vessel Fn 1.14, trim 1.62 deg: "
+        f"max wave elevation {flow.wave_profile[1].max() / hull.draft:.2f} T "
+        f"(measured about 0.7 T, seed Fig. 4), F3 = {flow.vertical_force:.3g} N, "
+        f"M5 = {flow.pitch_moment:.3g} N m, R_w = {flow.wave_resistance:.3g} N"
+    )
 
 
 def vprism_figure():
@@ -159,8 +182,14 @@ def vprism_figure():
     print("|---|---|---|---|")
     for beta, mk in ((10, "o"), (20, "s"), (30, "^")):
         hull = Hull.from_file(ROOT / "tests" / "data" / f"vprism_{beta}.toml")
-        flow = solve_steady(hull, forward_speed=u, pitch=-tau, g=0.01, rho=1000.0,
-                            settings=MarchSettings(fs_width=8.0, fs_panel_max=0.05))
+        flow = solve_steady(
+            hull,
+            forward_speed=u,
+            pitch=-tau,
+            g=0.01,
+            rho=1000.0,
+            settings=MarchSettings(fs_width=8.0, fs_panel_max=0.05),
+        )
         x, f3 = flow.vertical_force_per_length
         keep = x < 0.8 - 1e-9
         x, f3 = x[keep], f3[keep]
@@ -169,8 +198,10 @@ def vprism_figure():
         r = f3 / (1000.0 * v * v * depth * c)
         ax.plot(x, r, "-" + mk, ms=3, label=f"β = {beta}°")
         clear = (depth >= 0.5 * depth.max()) & (x > x.min() + 0.02)
-        print(f"| {beta}° | {c:.4f} | {c * math.tan(math.radians(beta)) ** 2 / math.pi:.4f} | "
-              f"{r[clear].min():.4f} … {r[clear].max():.4f} |")
+        print(
+            f"| {beta}° | {c:.4f} | {c * math.tan(math.radians(beta)) ** 2 / math.pi:.4f} | "
+            f"{r[clear].min():.4f} … {r[clear].max():.4f} |"
+        )
     ax.axhline(1.0, color="0.6", lw=0.8)
     ax.set_ylim(0.95, 1.3)
     ax.set_xlabel("x [m] (keel leaves the water at x = 0.8 m; transom at −1 m)")
@@ -184,7 +215,7 @@ def vprism_figure():
 def steady_convergence_table():
     """The trimmed default vessel's F3, M5, R_w over stations, body panels and step, and the Wigley
     (B/L 0.1) resistance over panels at Fn 1, 1.5, 2."""
-    from seakeep.hydro import solve_steady, slender_body_resistance
+    from seakeep.hydro import slender_body_resistance, solve_steady
 
     hull0 = Hull.default(n_stations=41)
     u = 1.14 * math.sqrt(G * hull0.length)
@@ -192,12 +223,19 @@ def steady_convergence_table():
     print("|---|---|---|---|---|---|---|---|")
     for nst, nb, dx in ((41, 24, None), (81, 24, None), (161, 24, None), (81, 48, None), (81, 24, 0.005)):
         hull = Hull.default(n_stations=nst)
-        f = solve_steady(hull, forward_speed=u, pitch=-math.radians(1.62), rho=1000.0,
-                         settings=MarchSettings(n_body=nb, dx=dx))
+        f = solve_steady(
+            hull,
+            forward_speed=u,
+            pitch=-math.radians(1.62),
+            rho=1000.0,
+            settings=MarchSettings(n_body=nb, dx=dx),
+        )
         f3 = f.vertical_force_per_length[1]
-        print(f"| {nst} | {nb} | {dx or 'default'} | {f.vertical_force:.2f} | {f.pitch_moment:.2f} | "
-              f"{f.wave_resistance:.3f} | {f.wave_profile[1].max() / hull.draft:.3f} | "
-              f"{np.abs(f3).max() / np.median(np.abs(f3)):.1f} |")
+        print(
+            f"| {nst} | {nb} | {dx or 'default'} | {f.vertical_force:.2f} | {f.pitch_moment:.2f} | "
+            f"{f.wave_resistance:.3f} | {f.wave_profile[1].max() / hull.draft:.3f} | "
+            f"{np.abs(f3).max() / np.median(np.abs(f3)):.1f} |"
+        )
     print("\n| Wigley B/L 0.1, B/T 1.6: R_w / slender | Fn 1 | Fn 1.5 | Fn 2 |")
     print("|---|---|---|---|")
     wig = Hull.wigley(length=1.0, beam=0.1, draft=0.0625, n_stations=81)
@@ -205,7 +243,9 @@ def steady_convergence_table():
         cells = []
         for fn in (1.0, 1.5, 2.0):
             uu = fn * math.sqrt(G)
-            cells.append(f"{solve_steady(wig, forward_speed=uu, rho=1000.0, settings=MarchSettings(n_body=nb)).wave_resistance / slender_body_resistance(wig, uu, rho=1000.0):.3f}")
+            steady = solve_steady(wig, forward_speed=uu, rho=1000.0, settings=MarchSettings(n_body=nb))
+            rw = steady.wave_resistance
+            cells.append(f"{rw / slender_body_resistance(wig, uu, rho=1000.0):.3f}")
         print(f"| n_body {nb} | " + " | ".join(cells) + " |")
 
 
@@ -223,33 +263,46 @@ def chapman_plate_figure():
         w = nd * math.sqrt(G / length)
         ok = w * u / G > 0.25
         res = march_radiation(hull, w[ok], forward_speed=u)
-        am, bm, _, _, _ = radiation_coefficients(res, forward_speed=u, dofs=("Sway", "Yaw"))
+        rc = radiation_coefficients(res, dofs=("Sway", "Yaw"))
+        am, bm = rc.added_mass, rc.radiation_damping
         x = nd[ok]
         axes[0, 0].plot(x, am[:, 0, 0] / (m * length), style, ms=3, lw=1, label=f"Fn = {fn}")
         axes[0, 1].plot(x, bm[:, 0, 0] / (u * m), style, ms=3, lw=1, label=f"Fn = {fn}")
         a66 = am[:, 1, 1] - u**2 * m * length / (2 * w[ok] ** 2)
         axes[1, 0].plot(x, a66 / (m * length**3 / 12), style, ms=3, lw=1, label=f"Fn = {fn}")
         axes[1, 1].plot(x, bm[:, 1, 1] / (u * m * length**2 / 4), style, ms=3, lw=1, label=f"Fn = {fn}")
-    for ax, lab in zip(axes.flat, ("A22 / (m L)", "B22 / (U m)", "(A66 − U²mL/(2ω²)) / (m L³/12)",
-                                    "B66 / (U m L²/4)")):
+    for ax, lab in zip(
+        axes.flat, ("A22 / (m L)", "B22 / (U m)", "(A66 − U²mL/(2ω²)) / (m L³/12)", "B66 / (U m L²/4)")
+    ):
         ax.axhline(1.0, color="r", lw=0.8, ls=":", label="U → ∞ (slender wing)")
         ax.set_ylabel(lab)
     for ax in axes[1]:
         ax.set_xlabel("ω √(L/g)")
     axes[0, 0].legend(fontsize="small")
-    fig.suptitle("Chapman's surface-piercing plate, T/L = 0.1, linear 2.5D (τ = ωU/g > 1/4 shown); m = 2ρT²/π")
+    fig.suptitle(
+        "Chapman's surface-piercing plate, T/L = 0.1, linear 2.5D (τ = ωU/g > 1/4 shown); m = 2ρT²/π"
+    )
     fig.savefig(FIG / "twofive_chapman_plate.png", dpi=110)
     plt.close(fig)
     u = 0.8 * math.sqrt(G * length)
     w = np.array([4.0, 8.0]) * math.sqrt(G / length)
-    print("\n| n_body | steps | A22/(mL) | B22/(Um) | A66/(mL³/12) | B66/(UmL²/4) |  (Fn 0.8, ω√(L/g) = 4 / 8)")
+    print(
+        "\n| n_body | steps | A22/(mL) | B22/(Um) | A66/(mL³/12) | B66/(UmL²/4) |  (Fn 0.8, ω√(L/g) = 4 / 8)"
+    )
     print("|---|---|---|---|---|---|")
     for n, dx in ((12, None), (24, None), (48, None), (24, 0.5 / 120), (24, 0.25 / 120)):
         res = march_radiation(hull, w, forward_speed=u, settings=MarchSettings(n_body=n, dx=dx))
-        am, bm, _, _, _ = radiation_coefficients(res, forward_speed=u, dofs=("Sway", "Yaw"))
-        cells = [" / ".join(f"{v:.4f}" for v in vals) for vals in (
-            am[:, 0, 0] / (m * length), bm[:, 0, 0] / (u * m), am[:, 1, 1] / (m * length**3 / 12),
-            bm[:, 1, 1] / (u * m * length**2 / 4))]
+        rc = radiation_coefficients(res, dofs=("Sway", "Yaw"))
+        am, bm = rc.added_mass, rc.radiation_damping
+        cells = [
+            " / ".join(f"{v:.4f}" for v in vals)
+            for vals in (
+                am[:, 0, 0] / (m * length),
+                bm[:, 0, 0] / (u * m),
+                am[:, 1, 1] / (m * length**3 / 12),
+                bm[:, 1, 1] / (u * m * length**2 / 4),
+            )
+        ]
         print(f"| {n} | {res.x.size - 1} | " + " | ".join(cells) + " |")
 
 

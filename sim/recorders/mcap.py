@@ -30,24 +30,28 @@ from pathlib import Path
 
 import numpy as np
 
+import seakeep
 from seakeep.sim.recorders.base import Recorder, RunHeader
+from seakeep.sim.recorders.mcapio import McapFile
 
-__all__ = ["McapRecorder", "TOPICS"]
+__all__ = ["McapRecorder", "TOPICS", "message_field"]
 
 _NUM = {"type": "number"}
 
 #: topic → (schema name, the block columns it carries)
-TOPICS = {"/motions": ("seakeep.Motions", ("position", "velocity", "acceleration", "force")),
-          "/waves": ("seakeep.Waves", ("wave_elevation",)),
-          "/actuators": ("seakeep.Actuators", ("actuator",)),
-          "/controller": ("seakeep.ControllerOutput", ("command",)),
-          "/comfort": ("seakeep.VerticalAcceleration", ("vertical_acceleration",)),
-          "/reward": ("seakeep.Reward", ("reward",)),
-          "/vessel/pose": ("foxglove.FrameTransform", ())}
+TOPICS = {
+    "/motions": ("seakeep.Motions", ("position", "velocity", "acceleration", "force")),
+    "/waves": ("seakeep.Waves", ("wave_elevation",)),
+    "/actuators": ("seakeep.Actuators", ("actuator",)),
+    "/controller": ("seakeep.ControllerOutput", ("command",)),
+    "/comfort": ("seakeep.VerticalAcceleration", ("vertical_acceleration",)),
+    "/reward": ("seakeep.Reward", ("reward",)),
+    "/vessel/pose": ("foxglove.FrameTransform", ()),
+}
 
 _DESCRIPTION = {
-    "position": "x per DOF: m (Surge, Sway, Heave) and rad (Roll, Pitch, Yaw); vessel frame x forward, y port, "
-                "z up; pitch positive bow down",
+    "position": "x per DOF: m (Surge, Sway, Heave) and rad (Roll, Pitch, Yaw); vessel frame x forward, "
+    "y port, z up; pitch positive bow down",
     "velocity": "dx/dt per DOF: m/s and rad/s",
     "acceleration": "d2x/dt2 per DOF: m/s^2 and rad/s^2",
     "force": "wave and actuator force per DOF: N and N m",
@@ -60,14 +64,23 @@ _DESCRIPTION = {
 _OUT = {"wave_elevation": "elevation"}
 
 
+def message_field(column: str) -> str:
+    """The field of a topic's JSON message that carries the block column ``column`` (the
+    column's own name, but ``elevation`` for ``wave_elevation``)."""
+    return _OUT.get(column, column)
+
+
 def _schema(name, cols, keys):
     props = {"time": {"type": "number", "description": "simulated time [s]"}}
     for c in cols:
         if keys[c] is None:
-            props[_OUT.get(c, c)] = {"type": "number", "description": _DESCRIPTION[c]}
+            props[message_field(c)] = {"type": "number", "description": _DESCRIPTION[c]}
         else:
-            props[_OUT.get(c, c)] = {"type": "object", "description": _DESCRIPTION[c],
-                                     "properties": {k: _NUM for k in keys[c]}}
+            props[message_field(c)] = {
+                "type": "object",
+                "description": _DESCRIPTION[c],
+                "properties": {k: _NUM for k in keys[c]},
+            }
     return {"title": name, "type": "object", "properties": props}
 
 
@@ -75,12 +88,20 @@ def _frame_transform_schema():
     vec = {"type": "object", "properties": {"x": _NUM, "y": _NUM, "z": _NUM}}
     quat = {"type": "object", "properties": {"x": _NUM, "y": _NUM, "z": _NUM, "w": _NUM}}
     stamp = {"type": "object", "properties": {"sec": {"type": "integer"}, "nsec": {"type": "integer"}}}
-    return {"title": "foxglove.FrameTransform", "type": "object",
-            "description": "the vessel frame (child) in the world frame (parent): heave as z, roll/pitch/yaw as "
-                           "rotation; world x along the course, z up (pitch positive bow down in seakeep's frame "
-                           "is a positive rotation about y)",
-            "properties": {"timestamp": stamp, "parent_frame_id": {"type": "string"},
-                           "child_frame_id": {"type": "string"}, "translation": vec, "rotation": quat}}
+    return {
+        "title": "foxglove.FrameTransform",
+        "type": "object",
+        "description": "the vessel frame (child) in the world frame (parent): heave as z, roll/pitch/yaw as "
+        "rotation; world x along the course, z up (pitch positive bow down in seakeep's frame "
+        "is a positive rotation about y)",
+        "properties": {
+            "timestamp": stamp,
+            "parent_frame_id": {"type": "string"},
+            "child_frame_id": {"type": "string"},
+            "translation": vec,
+            "rotation": quat,
+        },
+    }
 
 
 _TIME = {"type": "object", "properties": {"sec": {"type": "integer"}, "nsec": {"type": "integer"}}}
@@ -91,37 +112,95 @@ _COLOR = {"type": "object", "properties": {"r": _NUM, "g": _NUM, "b": _NUM, "a":
 
 def _scene_update_schema():
     """foxglove.SceneUpdate with the parts used here (a triangle list per entity)."""
-    tri = {"type": "object", "properties": {
-        "pose": {"type": "object", "properties": {"position": _VEC, "orientation": _QUAT}},
-        "points": {"type": "array", "items": _VEC}, "color": _COLOR, "colors": {"type": "array", "items": _COLOR},
-        "indices": {"type": "array", "items": {"type": "integer"}}}}
+    tri = {
+        "type": "object",
+        "properties": {
+            "pose": {"type": "object", "properties": {"position": _VEC, "orientation": _QUAT}},
+            "points": {"type": "array", "items": _VEC},
+            "color": _COLOR,
+            "colors": {"type": "array", "items": _COLOR},
+            "indices": {"type": "array", "items": {"type": "integer"}},
+        },
+    }
     arr = {"type": "array", "items": {"type": "object"}}
-    entity = {"type": "object", "properties": {
-        "timestamp": _TIME, "frame_id": {"type": "string"}, "id": {"type": "string"}, "lifetime": _TIME,
-        "frame_locked": {"type": "boolean"}, "metadata": arr, "arrows": arr, "cubes": arr, "spheres": arr,
-        "cylinders": arr, "lines": arr, "triangles": {"type": "array", "items": tri}, "texts": arr, "models": arr}}
-    return {"title": "foxglove.SceneUpdate", "type": "object",
-            "description": "the hull as a triangle mesh in the vessel frame [m] (frame-locked: it moves with the pose)",
-            "properties": {"deletions": arr, "entities": {"type": "array", "items": entity}}}
+    entity = {
+        "type": "object",
+        "properties": {
+            "timestamp": _TIME,
+            "frame_id": {"type": "string"},
+            "id": {"type": "string"},
+            "lifetime": _TIME,
+            "frame_locked": {"type": "boolean"},
+            "metadata": arr,
+            "arrows": arr,
+            "cubes": arr,
+            "spheres": arr,
+            "cylinders": arr,
+            "lines": arr,
+            "triangles": {"type": "array", "items": tri},
+            "texts": arr,
+            "models": arr,
+        },
+    }
+    return {
+        "title": "foxglove.SceneUpdate",
+        "type": "object",
+        "description": "the hull as a triangle mesh in the vessel frame [m] "
+        "(frame-locked: it moves with the pose)",
+        "properties": {"deletions": arr, "entities": {"type": "array", "items": entity}},
+    }
 
 
 def _log_schema():
-    return {"title": "foxglove.Log", "type": "object",
-            "description": "messages of the run: its setup, and the warnings raised (level 2 info, 3 warning)",
-            "properties": {"timestamp": _TIME, "level": {"type": "integer"}, "message": {"type": "string"},
-                           "name": {"type": "string"}, "file": {"type": "string"}, "line": {"type": "integer"}}}
+    return {
+        "title": "foxglove.Log",
+        "type": "object",
+        "description": "messages of the run: its setup, and the warnings raised (level 2 info, 3 warning)",
+        "properties": {
+            "timestamp": _TIME,
+            "level": {"type": "integer"},
+            "message": {"type": "string"},
+            "name": {"type": "string"},
+            "file": {"type": "string"},
+            "line": {"type": "integer"},
+        },
+    }
 
 
 def _hull_scene(vertices, triangles) -> dict:
     pts = [{"x": float(x), "y": float(y), "z": float(z)} for x, y, z in vertices]
-    return {"deletions": [], "entities": [{
-        "timestamp": {"sec": 0, "nsec": 0}, "frame_id": "vessel", "id": "hull", "lifetime": {"sec": 0, "nsec": 0},
-        "frame_locked": True, "metadata": [], "arrows": [], "cubes": [], "spheres": [], "cylinders": [], "lines": [],
-        "triangles": [{"pose": {"position": {"x": 0.0, "y": 0.0, "z": 0.0},
-                                "orientation": {"x": 0.0, "y": 0.0, "z": 0.0, "w": 1.0}},
-                       "points": pts, "color": {"r": 0.85, "g": 0.35, "b": 0.2, "a": 1.0}, "colors": [],
-                       "indices": [int(i) for i in np.asarray(triangles).ravel()]}],
-        "texts": [], "models": []}]}
+    return {
+        "deletions": [],
+        "entities": [
+            {
+                "timestamp": {"sec": 0, "nsec": 0},
+                "frame_id": "vessel",
+                "id": "hull",
+                "lifetime": {"sec": 0, "nsec": 0},
+                "frame_locked": True,
+                "metadata": [],
+                "arrows": [],
+                "cubes": [],
+                "spheres": [],
+                "cylinders": [],
+                "lines": [],
+                "triangles": [
+                    {
+                        "pose": {
+                            "position": {"x": 0.0, "y": 0.0, "z": 0.0},
+                            "orientation": {"x": 0.0, "y": 0.0, "z": 0.0, "w": 1.0},
+                        },
+                        "points": pts,
+                        "color": {"r": 0.85, "g": 0.35, "b": 0.2, "a": 1.0},
+                        "colors": [],
+                        "indices": [int(i) for i in np.asarray(triangles).ravel()],
+                    }
+                ],
+                "texts": [],
+                "models": [],
+            }
+        ],
+    }
 
 
 def quaternion(roll, pitch, yaw):
@@ -129,8 +208,12 @@ def quaternion(roll, pitch, yaw):
     cr, sr = np.cos(roll / 2), np.sin(roll / 2)
     cp, sp = np.cos(pitch / 2), np.sin(pitch / 2)
     cy, sy = np.cos(yaw / 2), np.sin(yaw / 2)
-    return (sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy, cr * cp * sy - sr * sp * cy,
-            cr * cp * cy + sr * sp * sy)
+    return (
+        sr * cp * cy - cr * sp * sy,
+        cr * sp * cy + sr * cp * sy,
+        cr * cp * sy - sr * sp * cy,
+        cr * cp * cy + sr * sp * sy,
+    )
 
 
 def _reprs(a: np.ndarray) -> list:
@@ -146,16 +229,18 @@ def _template(topic: str, cols, keys) -> str:
     """The JSON text of one message of ``topic`` with %s for each float, in column order."""
     parts = ['"time":%s']
     for c in cols:
-        name = _OUT.get(c, c)
+        name = message_field(c)
         if keys[c] is None:
             parts.append(f'"{name}":%s')
         else:
-            parts.append(f'"{name}":{{' + ",".join(f'{json.dumps(k)}:%s' for k in keys[c]) + "}")
+            parts.append(f'"{name}":{{' + ",".join(f"{json.dumps(k)}:%s" for k in keys[c]) + "}")
     return "{" + ",".join(parts) + "}"
 
 
-_POSE = ('{"timestamp":{"sec":%d,"nsec":%d},"parent_frame_id":"world","child_frame_id":"vessel",'
-         '"translation":{"x":%s,"y":%s,"z":%s},"rotation":{"x":%s,"y":%s,"z":%s,"w":%s}}')
+_POSE = (
+    '{"timestamp":{"sec":%d,"nsec":%d},"parent_frame_id":"world","child_frame_id":"vessel",'
+    '"translation":{"x":%s,"y":%s,"z":%s},"rotation":{"x":%s,"y":%s,"z":%s,"w":%s}}'
+)
 
 
 class McapRecorder(Recorder):
@@ -176,15 +261,19 @@ class McapRecorder(Recorder):
         self._file = None
 
     def start(self, header: RunHeader) -> None:
-        import seakeep
-        from seakeep.sim.recorders.mcapio import McapFile
-
         self._header = header
         self._file = McapFile(self.path, library=f"seakeep {seakeep.__version__}", chunk_size=self.chunk_size)
-        keys = {"position": header.dofs, "velocity": header.dofs, "acceleration": header.dofs,
-                "force": header.dofs, "wave_elevation": None, "actuator": header.actuator_inputs,
-                "command": header.actuator_inputs, "vertical_acceleration": tuple(header.points),
-                "reward": tuple(header.reward_terms)}
+        keys = {
+            "position": header.dofs,
+            "velocity": header.dofs,
+            "acceleration": header.dofs,
+            "force": header.dofs,
+            "wave_elevation": None,
+            "actuator": header.actuator_inputs,
+            "command": header.actuator_inputs,
+            "vertical_acceleration": tuple(header.points),
+            "reward": tuple(header.reward_terms),
+        }
         self._keys = keys
         self._channels, self._templates = {}, {}
         for topic, (name, cols) in TOPICS.items():
@@ -196,25 +285,57 @@ class McapRecorder(Recorder):
             sid = self._file.schema(name, json.dumps(schema).encode())
             self._channels[topic] = self._file.channel(topic, sid)
             self._templates[topic] = _POSE if topic == "/vessel/pose" else _template(topic, cols, keys)
-        self._file.metadata("seakeep.run", {
-            "header": json.dumps({"dofs": list(header.dofs), "actuator_inputs": list(header.actuator_inputs),
-                                  "points": {k: list(v) for k, v in header.points.items()}, "dt": header.dt,
-                                  "reward_terms": list(header.reward_terms)}),
-            "attrs": json.dumps(header.attrs), "config": json.dumps(header.config),
-            "version": seakeep.__version__})
+        self._file.metadata(
+            "seakeep.run",
+            {
+                "header": json.dumps(
+                    {
+                        "dofs": list(header.dofs),
+                        "actuator_inputs": list(header.actuator_inputs),
+                        "points": {k: list(v) for k, v in header.points.items()},
+                        "dt": header.dt,
+                        "reward_terms": list(header.reward_terms),
+                    }
+                ),
+                "attrs": json.dumps(header.attrs),
+                "config": json.dumps(header.config),
+                "version": seakeep.__version__,
+            },
+        )
         # the header first (a file cut early still has it); then, once at t = 0, the hull mesh
         # (Foxglove's 3D panel) and the run's notes (its Log panel)
         once = []
         if header.mesh is not None:
             sid = self._file.schema("foxglove.SceneUpdate", json.dumps(_scene_update_schema()).encode())
-            once.append((self._file.channel("/vessel/hull", sid), json.dumps(_hull_scene(*header.mesh)).encode()))
+            once.append(
+                (self._file.channel("/vessel/hull", sid), json.dumps(_hull_scene(*header.mesh)).encode())
+            )
         sid = self._file.schema("foxglove.Log", json.dumps(_log_schema()).encode())
         log_ch = self._file.channel("/log", sid)
-        lines = [(2, f"seakeep {seakeep.__version__}: {header.attrs.get('radiation_theory', '')} radiation, "
-                     f"U = {header.attrs.get('forward_speed', float('nan')):.4g} m/s, dt = {header.dt:g} s")]
+        lines = [
+            (
+                2,
+                f"seakeep {seakeep.__version__}: {header.attrs.get('radiation_theory', '')} radiation, "
+                f"U = {header.attrs.get('forward_speed', float('nan')):.4g} m/s, dt = {header.dt:g} s",
+            )
+        ]
         lines += [(3, note) for note in header.notes]
-        once += [(log_ch, json.dumps({"timestamp": {"sec": 0, "nsec": 0}, "level": lvl, "message": text,
-                                      "name": "seakeep", "file": "", "line": 0}).encode()) for lvl, text in lines]
+        once += [
+            (
+                log_ch,
+                json.dumps(
+                    {
+                        "timestamp": {"sec": 0, "nsec": 0},
+                        "level": lvl,
+                        "message": text,
+                        "name": "seakeep",
+                        "file": "",
+                        "line": 0,
+                    }
+                ).encode(),
+            )
+            for lvl, text in lines
+        ]
         self._file.messages([c for c, _ in once], [0] * len(once), [m for _, m in once])
 
     def write(self, block: dict) -> None:
@@ -227,21 +348,29 @@ class McapRecorder(Recorder):
         for topic, cid in self._channels.items():
             if topic == "/vessel/pose":
                 x = np.asarray(block["position"], float)
-                get = {d: x[:, dofs.index(d)] if d in dofs else np.zeros(k) for d in
-                       ("Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw")}
-                vals = np.column_stack((get["Surge"], get["Sway"], get["Heave"])
-                                       + quaternion(get["Roll"], get["Pitch"], get["Yaw"]))
+                get = {
+                    d: x[:, dofs.index(d)] if d in dofs else np.zeros(k)
+                    for d in ("Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw")
+                }
+                vals = np.column_stack(
+                    (get["Surge"], get["Sway"], get["Heave"])
+                    + quaternion(get["Roll"], get["Pitch"], get["Yaw"])
+                )
                 strs = _reprs(vals)
                 w = vals.shape[1]
                 sec, nsec = (ns // 1_000_000_000).tolist(), (ns % 1_000_000_000).tolist()
                 tmpl = self._templates[topic]
-                per_topic.append([(tmpl % (sec[i], nsec[i], *strs[i * w:(i + 1) * w])).encode() for i in range(k)])
+                per_topic.append(
+                    [(tmpl % (sec[i], nsec[i], *strs[i * w : (i + 1) * w])).encode() for i in range(k)]
+                )
                 continue
-            vals = np.concatenate([np.asarray(block[c], float).reshape(k, -1) for c in TOPICS[topic][1]], axis=1)
+            vals = np.concatenate(
+                [np.asarray(block[c], float).reshape(k, -1) for c in TOPICS[topic][1]], axis=1
+            )
             strs = _reprs(vals)
             w = vals.shape[1]
             tmpl = self._templates[topic]
-            per_topic.append([(tmpl % (ts[i], *strs[i * w:(i + 1) * w])).encode() for i in range(k)])
+            per_topic.append([(tmpl % (ts[i], *strs[i * w : (i + 1) * w])).encode() for i in range(k)])
         # sample by sample, every topic: the file is in time order
         nch = len(per_topic)
         ids = np.tile(np.array(list(self._channels.values()), np.uint16), k)
@@ -250,9 +379,13 @@ class McapRecorder(Recorder):
         self._file.messages(ids, times, payloads)
 
     def finish(self, summary: dict) -> None:
-        self._file.metadata("seakeep.summary", {k: json.dumps([None if not math.isfinite(x) else x
-                                                               for x in map(float, np.ravel(v))])
-                                                for k, v in summary.items()})
+        self._file.metadata(
+            "seakeep.summary",
+            {
+                k: json.dumps([None if not math.isfinite(x) else x for x in map(float, np.ravel(v))])
+                for k, v in summary.items()
+            },
+        )
 
     def close(self) -> None:
         if self._file is not None:

@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import struct
 import zlib
+from pathlib import Path
 
 import numpy as np
 
@@ -26,9 +27,21 @@ __all__ = ["McapFile", "MAGIC"]
 
 MAGIC = b"\x89MCAP0\r\n"
 
-_OP = {"header": 0x01, "footer": 0x02, "schema": 0x03, "channel": 0x04, "message": 0x05, "chunk": 0x06,
-       "message_index": 0x07, "chunk_index": 0x08, "statistics": 0x0B, "metadata": 0x0C, "metadata_index": 0x0D,
-       "summary_offset": 0x0E, "data_end": 0x0F}
+_OP = {
+    "header": 0x01,
+    "footer": 0x02,
+    "schema": 0x03,
+    "channel": 0x04,
+    "message": 0x05,
+    "chunk": 0x06,
+    "message_index": 0x07,
+    "chunk_index": 0x08,
+    "statistics": 0x0B,
+    "metadata": 0x0C,
+    "metadata_index": 0x0D,
+    "summary_offset": 0x0E,
+    "data_end": 0x0F,
+}
 
 #: a Message record's fixed part: opcode, record length, channel id, sequence, log and publish time
 _MSG = np.dtype([("op", "u1"), ("len", "<u8"), ("ch", "<u2"), ("seq", "<u4"), ("log", "<u8"), ("pub", "<u8")])
@@ -65,9 +78,7 @@ class McapFile:
     """
 
     def __init__(self, path, *, library: str, chunk_size: int = 1 << 20, level: int = 1):
-        import zstandard
-
-        from pathlib import Path
+        import zstandard  # the compressor, loaded when a file is written
 
         self._path = Path(path).resolve()  # the summary CRC reads the file back: not relative to a later cwd
         self._f = open(self._path, "wb")
@@ -81,7 +92,9 @@ class McapFile:
         self._counts: dict[int, int] = {}
         self._seq: dict[int, int] = {}
         self._t0, self._t1 = None, None
-        self._pending: list[tuple] = []  # (channel ids (k,), log times (k,), record bytes, record lengths (k,))
+        self._pending: list[
+            tuple
+        ] = []  # (channel ids (k,), log times (k,), record bytes, record lengths (k,))
         self._pending_bytes = 0
         self._write(MAGIC + _record("header", _str("") + _str(library)))
 
@@ -92,7 +105,10 @@ class McapFile:
     # -- schemas, channels, metadata -----------------------------------------------------
     def schema(self, name: str, data: bytes, *, encoding: str = "jsonschema") -> int:
         sid = len(self._schemas) + 1
-        rec = _record("schema", struct.pack("<H", sid) + _str(name) + _str(encoding) + struct.pack("<I", len(data)) + data)
+        rec = _record(
+            "schema",
+            struct.pack("<H", sid) + _str(name) + _str(encoding) + struct.pack("<I", len(data)) + data,
+        )
         self._schemas.append(rec)
         self._write(rec)
         return sid
@@ -110,7 +126,9 @@ class McapFile:
         """A Metadata record ({str: str}), written at once (outside chunks)."""
         self._flush_chunk()
         rec = _record("metadata", _str(name) + _map(data))
-        self._meta_index.append(_record("metadata_index", struct.pack("<QQ", self._pos, len(rec)) + _str(name)))
+        self._meta_index.append(
+            _record("metadata_index", struct.pack("<QQ", self._pos, len(rec)) + _str(name))
+        )
         self._write(rec)
         self._f.flush()
 
@@ -146,7 +164,7 @@ class McapFile:
             base = int(csum[start - 1]) if start else 0
             room = self._chunk_size - self._pending_bytes
             stop = min(int(np.searchsorted(csum, base + room, side="left")) + 1, k)
-            body = b"".join([hb[i * size:(i + 1) * size] + payloads[i] for i in range(start, stop)])
+            body = b"".join([hb[i * size : (i + 1) * size] + payloads[i] for i in range(start, stop)])
             self._pending.append((ch[start:stop], lt[start:stop], body, rec_len[start:stop]))
             self._pending_bytes += len(body)
             if self._pending_bytes >= self._chunk_size:
@@ -166,8 +184,13 @@ class McapFile:
         self._t0 = t0 if self._t0 is None else min(self._t0, t0)
         self._t1 = t1 if self._t1 is None else max(self._t1, t1)
         comp = self._zstd.compress(records)
-        chunk = _record("chunk", struct.pack("<QQQI", t0, t1, len(records), zlib.crc32(records)) + _str("zstd")
-                        + struct.pack("<Q", len(comp)) + comp)
+        chunk = _record(
+            "chunk",
+            struct.pack("<QQQI", t0, t1, len(records), zlib.crc32(records))
+            + _str("zstd")
+            + struct.pack("<Q", len(comp))
+            + comp,
+        )
         chunk_start = self._pos
         self._write(chunk)
         index_start = self._pos
@@ -181,10 +204,17 @@ class McapFile:
             index_offsets[int(c)] = self._pos
             self._write(_record("message_index", struct.pack("<HI", int(c), len(body)) + body))
         offs = b"".join(struct.pack("<HQ", c, o) for c, o in index_offsets.items())
-        self._chunk_index.append(_record("chunk_index", struct.pack("<QQQQ", t0, t1, chunk_start, len(chunk))
-                                         + struct.pack("<I", len(offs)) + offs
-                                         + struct.pack("<Q", self._pos - index_start) + _str("zstd")
-                                         + struct.pack("<QQ", len(comp), len(records))))
+        self._chunk_index.append(
+            _record(
+                "chunk_index",
+                struct.pack("<QQQQ", t0, t1, chunk_start, len(chunk))
+                + struct.pack("<I", len(offs))
+                + offs
+                + struct.pack("<Q", self._pos - index_start)
+                + _str("zstd")
+                + struct.pack("<QQ", len(comp), len(records)),
+            )
+        )
         self._f.flush()
 
     # -- the end ----------------------------------------------------------------------------
@@ -208,10 +238,21 @@ class McapFile:
             group("schema", self._schemas)
             group("channel", self._channels)
             counts = b"".join(struct.pack("<HQ", c, n) for c, n in self._counts.items())
-            stats = _record("statistics", struct.pack("<QHIIII", sum(self._counts.values()), len(self._schemas),
-                                                      len(self._channels), 0, len(self._meta_index),
-                                                      len(self._chunk_index))
-                            + struct.pack("<QQ", self._t0 or 0, self._t1 or 0) + struct.pack("<I", len(counts)) + counts)
+            stats = _record(
+                "statistics",
+                struct.pack(
+                    "<QHIIII",
+                    sum(self._counts.values()),
+                    len(self._schemas),
+                    len(self._channels),
+                    0,
+                    len(self._meta_index),
+                    len(self._chunk_index),
+                )
+                + struct.pack("<QQ", self._t0 or 0, self._t1 or 0)
+                + struct.pack("<I", len(counts))
+                + counts,
+            )
             group("statistics", [stats])
             group("chunk_index", self._chunk_index)
             group("metadata_index", self._meta_index)

@@ -23,6 +23,7 @@ from pathlib import Path
 
 import numpy as np
 
+from seakeep.errors import InputError
 from seakeep.sim.recorders.base import Recorder, RunHeader
 from seakeep.sim.recorders.mcap import quaternion
 
@@ -44,19 +45,29 @@ def blueprint(header: RunHeader):
     """The default layout: the 3D view (hull on the waves) beside grouped time-series views."""
     import rerun.blueprint as rrb
 
-    plots = [rrb.TimeSeriesView(name="Position", origin="/motions/position"),
-             rrb.TimeSeriesView(name="Acceleration", origin="/motions/acceleration"),
-             rrb.TimeSeriesView(name="Waves and comfort", origin="/", contents=["+ /waves/**", "+ /comfort/**"])]
+    plots = [
+        rrb.TimeSeriesView(name="Position", origin="/motions/position"),
+        rrb.TimeSeriesView(name="Acceleration", origin="/motions/acceleration"),
+        rrb.TimeSeriesView(name="Waves and comfort", origin="/", contents=["+ /waves/**", "+ /comfort/**"]),
+    ]
     if header.actuator_inputs:
-        plots.append(rrb.TimeSeriesView(name="Trim tabs", origin="/", contents=["+ /actuators/**", "+ /controller/**"]))
+        plots.append(
+            rrb.TimeSeriesView(name="Trim tabs", origin="/", contents=["+ /actuators/**", "+ /controller/**"])
+        )
     if header.reward_terms:
         plots.append(rrb.TimeSeriesView(name="Reward", origin="/reward"))
     return rrb.Blueprint(
         rrb.Horizontal(
-            rrb.Vertical(rrb.Spatial3DView(name="Vessel", origin="/world"),
-                         rrb.TextDocumentView(name="Run", origin="/summary"), row_shares=[4, 1]),
-            rrb.Vertical(*plots), column_shares=[3, 2]),
-        rrb.TimePanel(state="collapsed"))
+            rrb.Vertical(
+                rrb.Spatial3DView(name="Vessel", origin="/world"),
+                rrb.TextDocumentView(name="Run", origin="/summary"),
+                row_shares=[4, 1],
+            ),
+            rrb.Vertical(*plots),
+            column_shares=[3, 2],
+        ),
+        rrb.TimePanel(state="collapsed"),
+    )
 
 
 class RerunRecorder(Recorder):
@@ -83,9 +94,9 @@ class RerunRecorder(Recorder):
 
     def __init__(self, path=None, *, connect: str | None = None, spawn: bool = False, waves: bool = True):
         if path is None and connect is None and not spawn:
-            from seakeep.errors import InputError
-
-            raise InputError("RerunRecorder needs a path to write, a viewer URL to connect to, or spawn=True.")
+            raise InputError(
+                "RerunRecorder needs a path to write, a viewer URL to connect to, or spawn=True."
+            )
         self.path = None if path is None else Path(path)
         self.connect, self.spawn, self.waves = connect, bool(spawn), bool(waves)
         self._rec = None
@@ -111,15 +122,23 @@ class RerunRecorder(Recorder):
         rec.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
         if header.mesh is not None:
             v, tri = header.mesh
-            rec.log("world/vessel/hull", rr.Mesh3D(vertex_positions=np.asarray(v, np.float32),
-                                                   triangle_indices=np.asarray(tri, np.uint32),
-                                                   albedo_factor=[217, 89, 51, 255]), static=True)
+            rec.log(
+                "world/vessel/hull",
+                rr.Mesh3D(
+                    vertex_positions=np.asarray(v, np.float32),
+                    triangle_indices=np.asarray(tri, np.uint32),
+                    albedo_factor=[217, 89, 51, 255],
+                ),
+                static=True,
+            )
         for group in ("position", "velocity", "acceleration", "force"):
             for dof in header.dofs:
                 rec.log(f"motions/{group}/{dof}", rr.SeriesLines(names=_series_name(group, dof)), static=True)
         rec.log("waves/elevation", rr.SeriesLines(names="elevation [m]"), static=True)
         for name in header.actuator_inputs:
-            rec.log(f"actuators/deflection/{name}", rr.SeriesLines(names=f"{name} deflection [rad]"), static=True)
+            rec.log(
+                f"actuators/deflection/{name}", rr.SeriesLines(names=f"{name} deflection [rad]"), static=True
+            )
             rec.log(f"controller/command/{name}", rr.SeriesLines(names=f"{name} command [rad]"), static=True)
         for p in header.points:
             rec.log(f"comfort/vertical_acceleration/{p}", rr.SeriesLines(names=f"{p} [m/s^2]"), static=True)
@@ -133,8 +152,13 @@ class RerunRecorder(Recorder):
             i = np.arange(nx - 1)[:, None] * ny + np.arange(ny - 1)[None, :]
             i = i.ravel()
             tri = np.concatenate([np.stack([i, i + ny, i + ny + 1], 1), np.stack([i, i + ny + 1, i + 1], 1)])
-            rec.log("world/waves", rr.Mesh3D.from_fields(triangle_indices=tri.astype(np.uint32),
-                                                         albedo_factor=[40, 90, 200, 160]), static=True)
+            rec.log(
+                "world/waves",
+                rr.Mesh3D.from_fields(
+                    triangle_indices=tri.astype(np.uint32), albedo_factor=[40, 90, 200, 160]
+                ),
+                static=True,
+            )
 
     def write(self, block: dict) -> None:
         if self.path is not None:  # a file: handed over at the end (see the class notes)
@@ -152,17 +176,25 @@ class RerunRecorder(Recorder):
         for group in ("position", "velocity", "acceleration", "force"):
             x = np.asarray(block[group], float)
             for i, dof in enumerate(h.dofs):
-                rec.send_columns(f"motions/{group}/{dof}", indexes=tcol, columns=rr.Scalars.columns(scalars=x[:, i]))
-        rec.send_columns("waves/elevation", indexes=tcol,
-                         columns=rr.Scalars.columns(scalars=np.asarray(block["wave_elevation"], float)))
+                rec.send_columns(
+                    f"motions/{group}/{dof}", indexes=tcol, columns=rr.Scalars.columns(scalars=x[:, i])
+                )
+        rec.send_columns(
+            "waves/elevation",
+            indexes=tcol,
+            columns=rr.Scalars.columns(scalars=np.asarray(block["wave_elevation"], float)),
+        )
         for key, root in (("actuator", "actuators/deflection"), ("command", "controller/command")):
             x = np.asarray(block[key], float)
             for i, name in enumerate(h.actuator_inputs):
                 rec.send_columns(f"{root}/{name}", indexes=tcol, columns=rr.Scalars.columns(scalars=x[:, i]))
         x = np.asarray(block["vertical_acceleration"], float)
         for i, p in enumerate(h.points):
-            rec.send_columns(f"comfort/vertical_acceleration/{p}", indexes=tcol,
-                             columns=rr.Scalars.columns(scalars=x[:, i]))
+            rec.send_columns(
+                f"comfort/vertical_acceleration/{p}",
+                indexes=tcol,
+                columns=rr.Scalars.columns(scalars=x[:, i]),
+            )
         if "reward" in block:
             x = np.asarray(block["reward"], float)
             for i, name in enumerate(h.reward_terms):
@@ -171,8 +203,9 @@ class RerunRecorder(Recorder):
         get = {d: x[:, h.dofs.index(d)] if d in h.dofs else np.zeros(t.size) for d in _UNITS}
         trans = np.column_stack([get["Surge"], get["Sway"], get["Heave"]])
         quat = np.column_stack(quaternion(get["Roll"], get["Pitch"], get["Yaw"]))
-        rec.send_columns("world/vessel", indexes=tcol,
-                         columns=rr.Transform3D.columns(translation=trans, quaternion=quat))
+        rec.send_columns(
+            "world/vessel", indexes=tcol, columns=rr.Transform3D.columns(translation=trans, quaternion=quat)
+        )
         if self.waves and h.wave_field is not None:
             step = 1.0 / PATCH["rate"]
             tw = np.arange(max(self._next_wave, t[0]), t[-1] + 1e-9, step)
@@ -180,11 +213,17 @@ class RerunRecorder(Recorder):
                 self._next_wave = tw[-1] + step
                 gx, gy = self._grid
                 eta = h.wave_field(tw, gx, gy)  # (F, V)
-                verts = np.stack([np.broadcast_to(gx, eta.shape), np.broadcast_to(gy, eta.shape), eta], axis=-1)
+                verts = np.stack(
+                    [np.broadcast_to(gx, eta.shape), np.broadcast_to(gy, eta.shape), eta], axis=-1
+                )
                 wns = np.rint(tw * 1e9).astype(np.int64)
-                rec.send_columns("world/waves", indexes=[rr.TimeColumn("time", duration=wns.astype("timedelta64[ns]"))],
-                                 columns=rr.Mesh3D.columns(vertex_positions=verts.reshape(-1, 3).astype(np.float32))
-                                 .partition([gx.size] * tw.size))
+                rec.send_columns(
+                    "world/waves",
+                    indexes=[rr.TimeColumn("time", duration=wns.astype("timedelta64[ns]"))],
+                    columns=rr.Mesh3D.columns(
+                        vertex_positions=verts.reshape(-1, 3).astype(np.float32)
+                    ).partition([gx.size] * tw.size),
+                )
 
     def _release(self) -> None:
         held, self._held = self._held, []
@@ -199,8 +238,11 @@ class RerunRecorder(Recorder):
         for p, a, b in zip(self._header.points, np.ravel(summary["msi"]), np.ravel(summary["msdv"])):
             lines.append(f"| {p} | {float(a):.3g} | {float(b):.3g} |")
         a = self._header.attrs
-        text = (f"**seakeep run** — {a.get('radiation_theory', '')} radiation, U = {a.get('forward_speed', 0):.4g} m/s, "
-                f"dt = {self._header.dt:g} s, seed {a.get('seed', -1)}\n\n" + "\n".join(lines))
+        text = (
+            f"**seakeep run** — {a.get('radiation_theory', '')} radiation, "
+            f"U = {a.get('forward_speed', 0):.4g} m/s, dt = {self._header.dt:g} s, "
+            f"seed {a.get('seed', -1)}\n\n" + "\n".join(lines)
+        )
         self._rec.log("summary", rr.TextDocument(text, media_type=rr.MediaType.MARKDOWN), static=True)
 
     def close(self) -> None:

@@ -24,12 +24,12 @@ def test_linear_model_is_the_simulators_step(env):
     md = linear_model(v, 0.05)
     sim = BatchSimulator(v, 0.05, 1, n_components=0)
     sim.reset([0])
-    s = np.zeros(md["A"].shape[0])
+    s = np.zeros(md.a.shape[0])
     for k in range(400):
         u = np.radians(np.full(2, 7.5 + 2 * math.sin(0.065 * k))) * min(1.0, k / 300)
         a_sim = sim.acceleration[0, 0] - 10.0 * sim.acceleration[0, 1]
-        assert md["c_acc"] @ s == pytest.approx(a_sim, abs=1e-12)
-        s = md["A"] @ s + md["B"] @ u
+        assert md.c_acc @ s == pytest.approx(a_sim, abs=1e-12)
+        s = md.a @ s + md.b @ u
         sim.step(u[None])
     np.testing.assert_allclose(s, np.concatenate([sim.z[0], sim.act[0]]), rtol=0, atol=1e-12)
 
@@ -84,8 +84,14 @@ def test_controllers_drive_simulate_too(env):
     from seakeep.sim import Sea, simulate
 
     v = env.core.vessel
-    run = simulate(v, Sea.jonswap(hs=2.0, tp=11.0), duration=30.0, dt=0.05, seed=2,
-                   controller=LQR(v, rho=1.0).for_simulate())
+    run = simulate(
+        v,
+        Sea.jonswap(hs=2.0, tp=11.0),
+        duration=30.0,
+        dt=0.05,
+        seed=2,
+        controller=LQR(v, rho=1.0).for_simulate(),
+    )
     act = run["actuator"].values
     assert act.min() >= 0.0 and act.max() <= v.actuators[0].max_deflection + 1e-9
     assert act[200:].std() > math.radians(0.5)

@@ -67,8 +67,9 @@ def test_vector_env_is_the_single_envs_step_for_step_with_autoreset():
     seeded seed + i under a 60-step TimeLimit: observations, rewards, flags equal (1e-12) over
     150 steps — two truncations and the NEXT_STEP autoresets after them."""
     n, seed, horizon = 3, 40, 60
-    venv = gym.make_vec("seakeep/TrimTab-v0", num_envs=n, vectorization_mode="vector_entry_point",
-                        max_episode_steps=horizon)
+    venv = gym.make_vec(
+        "seakeep/TrimTab-v0", num_envs=n, vectorization_mode="vector_entry_point", max_episode_steps=horizon
+    )
     assert isinstance(venv.unwrapped if hasattr(venv, "unwrapped") else venv, TrimTabVectorEnv)
     singles = [gym.wrappers.TimeLimit(TrimTabEnv(), max_episode_steps=horizon) for _ in range(n)]
     vobs, _ = venv.reset(seed=seed)
@@ -134,8 +135,12 @@ def test_rerun_logging_wrapper_records_each_episode(tmp_path):
             got.append((r, info["accel_term"], info["rate_term"]))
         rewards.append(np.array(got))
     env.close()
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["episode_0000.mcap", "episode_0000.rrd",
-                                                          "episode_0001.mcap", "episode_0001.rrd"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == [
+        "episode_0000.mcap",
+        "episode_0000.rrd",
+        "episode_0001.mcap",
+        "episode_0001.rrd",
+    ]
     bias = math.radians(7.5)
     for ep in range(2):
         log = read_log(tmp_path / f"episode_{ep:04d}.mcap")
@@ -143,8 +148,9 @@ def test_rerun_logging_wrapper_records_each_episode(tmp_path):
         np.testing.assert_array_equal(log["reward"].values[1:], rewards[ep])
         assert np.all(np.isnan(log["reward"].values[0]))
         # the command on the row of the state it was applied from; none after the last state
-        np.testing.assert_allclose(log["command"].values[:-1], np.tile(bias + bias * np.array([0.3, -0.2]), (80, 1)),
-                                   rtol=1e-6)
+        np.testing.assert_allclose(
+            log["command"].values[:-1], np.tile(bias + bias * np.array([0.3, -0.2]), (80, 1)), rtol=1e-6
+        )
         assert np.all(log["command"].values[-1] == 0.0)
 
 
@@ -180,8 +186,12 @@ def test_lateral_variant_observes_roll_and_the_tabs_heel_the_craft_statically():
         assert not term
     v = core.vessel
     tabs = v.actuators[0]
-    f = tabs.force(np.array([tabs.max_deflection, 0.0]), forward_speed=v.forward_speed, dofs=v.dofs,
-                   rho=float(v.hydro["rho"]))
+    f = tabs.force(
+        np.array([tabs.max_deflection, 0.0]),
+        forward_speed=v.forward_speed,
+        dofs=v.dofs,
+        rho=float(v.hydro["rho"]),
+    )
     static = np.linalg.solve(v.stiffness + v.radiation.stiffness_inf, f)
     roll = static[v.dofs.index("Roll")]
     assert roll > 0

@@ -66,9 +66,8 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
-
 import capytaine as cpt
+import numpy as np
 
 RHO = 1025.0
 G = 9.81
@@ -99,8 +98,12 @@ def _grid_lid(xs, y_edges, name):
     verts, faces = [], []
     for i in range(len(xs) - 1):
         for j in range(len(y_edges[i]) - 1):
-            quad = [(xs[i], y_edges[i][j]), (xs[i], y_edges[i][j + 1]),
-                    (xs[i + 1], y_edges[i + 1][j + 1]), (xs[i + 1], y_edges[i + 1][j])]
+            quad = [
+                (xs[i], y_edges[i][j]),
+                (xs[i], y_edges[i][j + 1]),
+                (xs[i + 1], y_edges[i + 1][j + 1]),
+                (xs[i + 1], y_edges[i + 1][j]),
+            ]
             if quad[0] == quad[1]:  # at a pointed end: drop the repeated vertex
                 quad = [quad[0], quad[2], quad[3], quad[3]]
             n0 = len(verts)
@@ -128,8 +131,12 @@ def box_mesh(length, beam, draft, faces_per_metre, *, lid=True):
     # With reflection_symmetry capytaine builds the quarter x <= 0, y <= 0 centred at z = 0,
     # whatever center[2] is, hence the translation afterwards.
     hull = cpt.mesh_parallelepiped(
-        size=(length, beam, draft), center=(0.0, 0.0, 0.0), resolution=(nx, ny, nz),
-        missing_sides={"top"}, reflection_symmetry=True, name="box_barge",
+        size=(length, beam, draft),
+        center=(0.0, 0.0, 0.0),
+        resolution=(nx, ny, nz),
+        missing_sides={"top"},
+        reflection_symmetry=True,
+        name="box_barge",
     ).translated_z(-draft / 2)
     if not lid:
         return hull, None, (nx, ny, nz)
@@ -142,7 +149,9 @@ def box_mesh(length, beam, draft, faces_per_metre, *, lid=True):
 def _box_body(length, beam, draft, faces_per_metre, dofs, lid):
     hull, lid_mesh, res = box_mesh(length, beam, draft, faces_per_metre, lid=lid)
     body = cpt.FloatingBody(
-        mesh=hull, lid_mesh=lid_mesh, name="box_barge",
+        mesh=hull,
+        lid_mesh=lid_mesh,
+        name="box_barge",
         dofs=cpt.rigid_body_dofs(only=list(dofs), rotation_center=(0.0, 0.0, 0.0)),
     )
     return body, res
@@ -170,9 +179,7 @@ def wigley_mesh(length, beam, draft, nx, nz, *, lid=True):
     idx = np.arange(verts.shape[0]).reshape(X.shape)
     # Order (x_i, z_j), (x_i, z_j+1), (x_i+1, z_j+1), (x_i+1, z_j): normals towards +y, out of
     # the body on this y >= 0 side (checked below).
-    faces = np.stack(
-        [idx[:-1, :-1], idx[:-1, 1:], idx[1:, 1:], idx[1:, :-1]], axis=-1
-    ).reshape(-1, 4)
+    faces = np.stack([idx[:-1, :-1], idx[:-1, 1:], idx[1:, 1:], idx[1:, :-1]], axis=-1).reshape(-1, 4)
     # The hull is doubly curved, so the quads are slightly twisted; Capytaine's automatic check
     # would log a "non-coplanar faces" warning for most of them. It is switched off and the
     # orientation is checked here instead.
@@ -204,15 +211,26 @@ def _solve(body, problems, attrs, n_threads):
 
 def _radiation(body, omegas, dofs, rho, g, attrs, n_threads):
     problems = [
-        cpt.RadiationProblem(body=body, omega=float(w), radiating_dof=dof,
-                             water_depth=np.inf, rho=rho, g=g)
-        for w in np.atleast_1d(omegas) for dof in dofs
+        cpt.RadiationProblem(body=body, omega=float(w), radiating_dof=dof, water_depth=np.inf, rho=rho, g=g)
+        for w in np.atleast_1d(omegas)
+        for dof in dofs
     ]
     return _solve(body, problems, attrs, n_threads)
 
 
-def box_barge(omegas, *, length, beam, draft, faces_per_metre=30.0, dofs=("Heave", "Pitch"),
-              lid=True, rho=RHO, g=G, n_threads=None):
+def box_barge(
+    omegas,
+    *,
+    length,
+    beam,
+    draft,
+    faces_per_metre=30.0,
+    dofs=("Heave", "Pitch"),
+    lid=True,
+    rho=RHO,
+    g=G,
+    n_threads=None,
+):
     """Zero-speed radiation of a rectangular barge L x B x T, deep water.
 
     The box spans x in [-L/2, L/2], y in [-B/2, B/2], z in [-T, 0]; panel size about
@@ -220,13 +238,31 @@ def box_barge(omegas, *, length, beam, draft, faces_per_metre=30.0, dofs=("Heave
     with ``added_mass`` and ``radiation_damping`` (omega, radiating_dof, influenced_dof).
     """
     body, (nx, ny, nz) = _box_body(length, beam, draft, faces_per_metre, dofs, lid)
-    attrs = dict(case="box_barge", length=length, beam=beam, draft=draft,
-                 faces_per_metre=faces_per_metre, resolution=f"{nx} {ny} {nz}")
+    attrs = dict(
+        case="box_barge",
+        length=length,
+        beam=beam,
+        draft=draft,
+        faces_per_metre=faces_per_metre,
+        resolution=f"{nx} {ny} {nz}",
+    )
     return _radiation(body, omegas, list(dofs), rho, g, attrs, n_threads)
 
 
-def wigley(omegas, *, length, beam, draft, nx=40, nz=16, dofs=("Heave", "Pitch"), lid=True,
-           rho=RHO, g=G, n_threads=None):
+def wigley(
+    omegas,
+    *,
+    length,
+    beam,
+    draft,
+    nx=40,
+    nz=16,
+    dofs=("Heave", "Pitch"),
+    lid=True,
+    rho=RHO,
+    g=G,
+    n_threads=None,
+):
     """Zero-speed radiation of the parabolic Wigley hull, deep water.
 
     y = (B/2)(1 - (2x/L)^2)(1 - (z/T)^2), x in [-L/2, L/2], z in [-T, 0]; ``nx`` panels along
@@ -234,15 +270,29 @@ def wigley(omegas, *, length, beam, draft, nx=40, nz=16, dofs=("Heave", "Pitch")
     """
     hull, lid_mesh = wigley_mesh(length, beam, draft, nx, nz, lid=lid)
     body = cpt.FloatingBody(
-        mesh=hull, lid_mesh=lid_mesh, name="wigley",
+        mesh=hull,
+        lid_mesh=lid_mesh,
+        name="wigley",
         dofs=cpt.rigid_body_dofs(only=list(dofs), rotation_center=(0.0, 0.0, 0.0)),
     )
     attrs = dict(case="wigley", length=length, beam=beam, draft=draft, nx=nx, nz=nz)
     return _radiation(body, omegas, list(dofs), rho, g, attrs, n_threads)
 
 
-def diffraction_box(omegas, beta=np.pi, *, length, beam, draft, faces_per_metre=30.0,
-                    dofs=("Heave", "Pitch"), lid=True, rho=RHO, g=G, n_threads=None):
+def diffraction_box(
+    omegas,
+    beta=np.pi,
+    *,
+    length,
+    beam,
+    draft,
+    faces_per_metre=30.0,
+    dofs=("Heave", "Pitch"),
+    lid=True,
+    rho=RHO,
+    g=G,
+    n_threads=None,
+):
     """Zero-speed diffraction of the box barge of :func:`box_barge` in regular waves.
 
     ``beta`` (rad, scalar or sequence) is Capytaine's wave_direction: the direction the waves
@@ -252,10 +302,18 @@ def diffraction_box(omegas, beta=np.pi, *, length, beam, draft, faces_per_metre=
     """
     body, (nx, ny, nz) = _box_body(length, beam, draft, faces_per_metre, dofs, lid)
     problems = [
-        cpt.DiffractionProblem(body=body, omega=float(w), wave_direction=float(b),
-                               water_depth=np.inf, rho=rho, g=g)
-        for w in np.atleast_1d(omegas) for b in np.atleast_1d(beta)
+        cpt.DiffractionProblem(
+            body=body, omega=float(w), wave_direction=float(b), water_depth=np.inf, rho=rho, g=g
+        )
+        for w in np.atleast_1d(omegas)
+        for b in np.atleast_1d(beta)
     ]
-    attrs = dict(case="diffraction_box", length=length, beam=beam, draft=draft,
-                 faces_per_metre=faces_per_metre, resolution=f"{nx} {ny} {nz}")
+    attrs = dict(
+        case="diffraction_box",
+        length=length,
+        beam=beam,
+        draft=draft,
+        faces_per_metre=faces_per_metre,
+        resolution=f"{nx} {ny} {nz}",
+    )
     return _solve(body, problems, attrs, n_threads)

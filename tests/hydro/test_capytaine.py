@@ -7,9 +7,10 @@ frequencies (meshes in tests/hydro/capytaine_cases.py, converged to about 1 %). 
 neglects the 3D flow at the ends, so agreement is expected for slender hulls (L/B = 10 here)
 at mid frequencies (ω√(L/g) = 3 … 5), to 10 % as the issue asks; damping where it has fallen
 below a tenth of its peak over the band is compared to 10 % of that peak. (At ω√(L/g) = 2.5 the
-Wigley's strip A33 is 19 % low: the 2D low-frequency logarithm that 3D flow does not have.) Also: ``from_capytaine`` on
-a real Capytaine diffraction result gives the same head-sea heave excitation, in magnitude and
-in phase (e^{-iωt} → e^{+iωt}), as seakeep's strip excitation of the same box, for waves longer than the box.
+Wigley's strip A33 is 19 % low: the 2D low-frequency logarithm that 3D flow does not have.)
+Also: ``from_capytaine`` on a real Capytaine diffraction result gives the same head-sea heave
+excitation, in magnitude and in phase (e^{-iωt} → e^{+iωt}), as seakeep's strip excitation of
+the same box, for waves longer than the box.
 """
 
 import importlib.util
@@ -88,8 +89,14 @@ def test_from_capytaine_converts_a_real_diffraction_result():
     raw = cds["excitation_force"].sel(influenced_dof="Heave").values[:, 0]
     np.testing.assert_allclose(ds.excitation_force.sel(influenced_dof="Heave").values[:, 0], np.conj(raw))
     hull = Hull.prismatic(section="rectangle", beam=b, draft=t, length=L, n_stations=21)
-    ours = solve(hull, forward_speed=0.0, omega=np.linspace(1.0, 20.0, 12), wave_omega=w, wave_direction=[math.pi],
-                 n_panels=24)
+    ours = solve(
+        hull,
+        forward_speed=0.0,
+        omega=np.linspace(1.0, 20.0, 12),
+        wave_omega=w,
+        wave_direction=[math.pi],
+        n_panels=24,
+    )
     f_ours = ours.excitation_force.sel(influenced_dof="Heave").values[:, 0]
     f_cpt = ds.excitation_force.sel(influenced_dof="Heave").values[:, 0]
     np.testing.assert_allclose(np.abs(f_ours), np.abs(f_cpt), rtol=0.10)

@@ -4,7 +4,7 @@ residuals of seakeep's own theories are reported (docs/validation.md §4)."""
 import numpy as np
 import pytest
 
-from seakeep.hydro import hydro_dataset
+from seakeep.hydro import RadiationArrays, hydro_dataset
 from seakeep.hydro.causality import kramers_kronig_added_mass, kramers_kronig_residual
 
 
@@ -20,8 +20,14 @@ def test_causal_pair_is_consistent_and_acausal_is_not():
     d = (a - akk)[1:-1]
     assert np.sqrt(((d - d.mean()) ** 2).mean()) / np.abs(a - 3.0).max() < 2e-3
     assert d.mean() == pytest.approx(3.0, abs=0.01)  # A∞ recovered
-    ds = hydro_dataset(omega=w, added_mass=np.stack([a, -a + 6.0], -1)[:, :, None] * np.eye(2)[None],
-                       radiation_damping=np.stack([b, b], -1)[:, :, None] * np.eye(2)[None], dofs=["Heave", "Pitch"])
+    ds = hydro_dataset(
+        RadiationArrays(
+            omega=w,
+            added_mass=np.stack([a, -a + 6.0], -1)[:, :, None] * np.eye(2)[None],
+            radiation_damping=np.stack([b, b], -1)[:, :, None] * np.eye(2)[None],
+            dofs=("Heave", "Pitch"),
+        )
+    )
     res = kramers_kronig_residual(ds)
     assert res.sel(influenced_dof="Heave", radiating_dof="Heave") < 2e-3
     assert res.sel(influenced_dof="Pitch", radiating_dof="Pitch") > 0.2  # A of the wrong sign: acausal

@@ -22,10 +22,10 @@ import math
 import numpy as np
 import pytest
 
-from seakeep.hydro import Hull
-from seakeep.hydro.cross2d import ThinSection
-from seakeep.hydro.hull import Section
-from seakeep.hydro.march import MarchSettings, march_radiation, radiation_coefficients
+from seakeep.hydro import Hull, Section
+from seakeep.hydro.twofive.cross import ThinSection
+from seakeep.hydro.twofive.grid import MarchSettings
+from seakeep.hydro.twofive.radiation import march_radiation, radiation_coefficients
 
 RHO = 1025.0
 
@@ -60,7 +60,8 @@ def fast_plate():
     w = np.array([10.0, 20.0])
     hull = Hull.flat_plate(length=length, draft=draft)
     res = march_radiation(hull, w, forward_speed=u)
-    am, bm, _, _, _ = radiation_coefficients(res, forward_speed=u)
+    rc = radiation_coefficients(res)
+    am, bm = rc.added_mass, rc.radiation_damping
     return dict(length=length, m=_impulsive(draft), u=u, w=w, am=am, bm=bm, res=res)
 
 
@@ -90,11 +91,13 @@ def test_vortex_sheet_keeps_the_lift_of_the_largest_span():
     length, draft, u = 1.0, 0.1, 200.0
     xs = np.linspace(-length / 2, length / 2, 41)
     drafts = np.where(xs > 0, draft, draft * (1 - 0.6 * (-xs / (length / 2))))
-    hull = Hull(sections=tuple(Section(x=x, y=[0.0, 0.0], z=[-d, draft], deck=draft) for x, d in zip(xs, drafts)),
-                name="plate with a raked trailing edge")
+    hull = Hull(
+        sections=tuple(Section(x=x, y=[0.0, 0.0], z=[-d, draft], deck=draft) for x, d in zip(xs, drafts)),
+        name="plate with a raked trailing edge",
+    )
     for n in (24, 48):
         res = march_radiation(hull, [10.0], forward_speed=u, settings=MarchSettings(n_body=n))
-        _, bm, _, _, _ = radiation_coefficients(res, forward_speed=u)
+        bm = radiation_coefficients(res).radiation_damping
         assert bm[0, 0, 0] == pytest.approx(u * _impulsive(draft), rel=0.03), n
         # the plate's own sectional integral falls with its draft, but more slowly than the
         # local impulsive value: the sheet below it holds the jump of the wider span
@@ -113,17 +116,34 @@ def test_plate_matches_a_thin_ellipse_of_the_thick_body_solver():
     w = np.sqrt(np.array([0.5, 1.0]) * 9.81 / draft)
     length = u * 46 / w.min()
     plate = Hull.flat_plate(length=length, draft=draft, n_stations=3)
-    ellipse = Hull.prismatic(section="lewis", sigma=math.pi / 4, beam=0.04 * draft, draft=draft, length=length,
-                             n_stations=3, n_points=400)
+    ellipse = Hull.prismatic(
+        section="lewis",
+        sigma=math.pi / 4,
+        beam=0.04 * draft,
+        draft=draft,
+        length=length,
+        n_stations=3,
+        n_points=400,
+    )
     out = []
-    for hull, st in ((plate, MarchSettings(n_body=24)), (ellipse, MarchSettings(n_body=48, fs_panel_min=draft / 48))):
+    for hull, st in (
+        (plate, MarchSettings(n_body=24)),
+        (ellipse, MarchSettings(n_body=48, fs_panel_min=draft / 48)),
+    ):
         res = march_radiation(hull, w, forward_speed=u, settings=st, symmetric=False)
-        _, _, sam, sbm, x = radiation_coefficients(res, forward_speed=u, dofs=("Sway", "Roll"))
+        rc = radiation_coefficients(res, dofs=("Sway", "Roll"))
+        sam, sbm, x = rc.section_added_mass, rc.section_radiation_damping, rc.x
         t = (x.max() - x) / u
         vals = []
         for j, wj in enumerate(w):
             sel = (wj * t >= 30) & (wj * t <= 45)
-            vals.append([sam[sel, j, 0, 0].mean(), sbm[sel, j, 0, 0].mean(), sam[sel, j, 1, 1].mean(),
-                         sbm[sel, j, 1, 1].mean()])
+            vals.append(
+                [
+                    sam[sel, j, 0, 0].mean(),
+                    sbm[sel, j, 0, 0].mean(),
+                    sam[sel, j, 1, 1].mean(),
+                    sbm[sel, j, 1, 1].mean(),
+                ]
+            )
         out.append(np.array(vals))
     np.testing.assert_allclose(out[0], out[1], rtol=0.025)

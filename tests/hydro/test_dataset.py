@@ -6,14 +6,21 @@ import numpy as np
 import pytest
 
 from seakeep.errors import DimensionError, InputError, UnknownOptionError
-from seakeep.hydro import Hull, hydro_dataset, load, solve, to_netcdf
+from seakeep.hydro import Hull, RadiationArrays, hydro_dataset, load, solve, to_netcdf
 
 
 @pytest.fixture(scope="module")
 def strip_ds():
     hull = Hull.default(n_stations=15)
-    return solve(hull, forward_speed=2.0, omega=np.linspace(2.0, 20.0, 6), wave_omega=[2.0, 4.0, 6.0],
-                 wave_direction=[math.pi, math.pi / 2], keep_sections=True, n_panels=12)
+    return solve(
+        hull,
+        forward_speed=2.0,
+        omega=np.linspace(2.0, 20.0, 6),
+        wave_omega=[2.0, 4.0, 6.0],
+        wave_direction=[math.pi, math.pi / 2],
+        keep_sections=True,
+        n_panels=12,
+    )
 
 
 def test_layout_follows_the_design(strip_ds):
@@ -29,8 +36,10 @@ def test_layout_follows_the_design(strip_ds):
         assert a in ds.attrs
     np.testing.assert_allclose(ds.excitation_force, ds.Froude_Krylov_force + ds.diffraction_force)
     # head seas raise the encounter frequency: w + w^2 U / g
-    np.testing.assert_allclose(ds.encounter_omega.sel(wave_direction=math.pi), [2 + 4 * 2 / 9.81, 4 + 16 * 2 / 9.81,
-                                                                               6 + 36 * 2 / 9.81])
+    np.testing.assert_allclose(
+        ds.encounter_omega.sel(wave_direction=math.pi),
+        [2 + 4 * 2 / 9.81, 4 + 16 * 2 / 9.81, 6 + 36 * 2 / 9.81],
+    )
 
 
 def test_netcdf_round_trip_is_exact(strip_ds, tmp_path):
@@ -44,8 +53,15 @@ def test_netcdf_round_trip_is_exact(strip_ds, tmp_path):
 
 
 def test_dims_are_never_squeezed():
-    ds = solve(Hull.default(n_stations=11), forward_speed=1.0, omega=[5.0], wave_omega=[3.0], wave_direction=[math.pi],
-               dofs=("Heave",), n_panels=8)
+    ds = solve(
+        Hull.default(n_stations=11),
+        forward_speed=1.0,
+        omega=[5.0],
+        wave_omega=[3.0],
+        wave_direction=[math.pi],
+        dofs=("Heave",),
+        n_panels=8,
+    )
     assert ds.added_mass.shape == (1, 1, 1)
     assert ds.excitation_force.shape == (1, 1, 1)
 
@@ -53,16 +69,27 @@ def test_dims_are_never_squeezed():
 def test_dataset_from_arrays_and_its_errors():
     w = np.array([1.0, 2.0, 3.0])
     a = np.ones((3, 2, 2))
-    ds = hydro_dataset(omega=w, added_mass=a, radiation_damping=a, dofs=["Heave", "Pitch"], forward_speed=3.0)
+    ds = hydro_dataset(
+        RadiationArrays(omega=w, added_mass=a, radiation_damping=a, dofs=["Heave", "Pitch"]),
+        forward_speed=3.0,
+    )
     assert ds.attrs["theory"] == "user" and float(ds.forward_speed) == 3.0
     with pytest.raises(DimensionError, match=r"expected \(3, 2, 2\)"):
-        hydro_dataset(omega=w, added_mass=np.ones((3, 3, 3)), radiation_damping=a, dofs=["Heave", "Pitch"])
+        hydro_dataset(
+            RadiationArrays(
+                omega=w, added_mass=np.ones((3, 3, 3)), radiation_damping=a, dofs=["Heave", "Pitch"]
+            )
+        )
     with pytest.raises(InputError, match="strictly increasing"):
-        hydro_dataset(omega=[1.0, 1.0, 3.0], added_mass=a, radiation_damping=a, dofs=["Heave", "Pitch"])
+        hydro_dataset(
+            RadiationArrays(omega=[1.0, 1.0, 3.0], added_mass=a, radiation_damping=a, dofs=["Heave", "Pitch"])
+        )
     with pytest.raises(InputError, match="NaN"):
-        hydro_dataset(omega=w, added_mass=a * np.nan, radiation_damping=a, dofs=["Heave", "Pitch"])
+        hydro_dataset(
+            RadiationArrays(omega=w, added_mass=a * np.nan, radiation_damping=a, dofs=["Heave", "Pitch"])
+        )
     with pytest.raises(InputError, match="not a DOF name"):
-        hydro_dataset(omega=w, added_mass=a, radiation_damping=a, dofs=["Heave", "Bob"])
+        hydro_dataset(RadiationArrays(omega=w, added_mass=a, radiation_damping=a, dofs=["Heave", "Bob"]))
 
 
 def test_solve_refuses_bad_options():

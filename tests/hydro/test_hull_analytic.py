@@ -71,8 +71,12 @@ def test_box_closed_forms_are_exact():
     assert hs.waterplane_area == pytest.approx(L * B, rel=1e-14)
     np.testing.assert_allclose(hs.center_of_buoyancy, [0, 0, -T / 2], atol=1e-14)
     assert hs.stiffness[2, 2] == pytest.approx(rg * L * B, rel=1e-14)
-    assert hs.stiffness[3, 3] == pytest.approx(rg * L * B**3 / 12 - rg * vol * T / 2 - mp.mass * G * zg, rel=1e-12)
-    assert hs.stiffness[4, 4] == pytest.approx(rg * B * L**3 / 12 - rg * vol * T / 2 - mp.mass * G * zg, rel=1e-12)
+    assert hs.stiffness[3, 3] == pytest.approx(
+        rg * L * B**3 / 12 - rg * vol * T / 2 - mp.mass * G * zg, rel=1e-12
+    )
+    assert hs.stiffness[4, 4] == pytest.approx(
+        rg * B * L**3 / 12 - rg * vol * T / 2 - mp.mass * G * zg, rel=1e-12
+    )
     assert hs.gm_t == pytest.approx(-T / 2 + B**2 / (12 * T) - zg, rel=1e-12)
     assert hs.gm_l == pytest.approx(-T / 2 + L**2 / (12 * T) - zg, rel=1e-12)
     # C44 = rho g V GM_T when the mass equals the displacement
@@ -86,7 +90,9 @@ def test_semicircle_prismatic_is_the_inscribed_polygon():
     sides = 4 * (n - 1)  # sides of the inscribed polygon over the full circle
     exact_polygon = 0.5 * sides * R * R * math.sin(2 * math.pi / sides) / 2 * L
     assert hs.displacement_volume == pytest.approx(exact_polygon, rel=1e-12)
-    assert hs.displacement_volume == pytest.approx(math.pi * R * R / 2 * L, rel=(2 * math.pi / sides) ** 2 / 6 * 1.01)
+    assert hs.displacement_volume == pytest.approx(
+        math.pi * R * R / 2 * L, rel=(2 * math.pi / sides) ** 2 / 6 * 1.01
+    )
     assert hs.waterplane_area == pytest.approx(2 * R * L, rel=1e-14)
 
 
@@ -102,7 +108,7 @@ def test_lewis_section_has_its_beam_draft_and_area(h0, sigma):
 
 
 def test_lewis_semicircle_coefficients():
-    from seakeep.hydro.forms import lewis_coefficients
+    from seakeep.hydro.geometry.forms import lewis_coefficients
 
     m, a1, a3 = lewis_coefficients(beam=2.0, draft=1.0, sigma=math.pi / 4)
     assert (m, a1, a3) == pytest.approx((1.0, 0.0, 0.0), abs=1e-14)
@@ -157,6 +163,7 @@ def test_default_vessel_froude_scaling():
     s = 20.0
     model, ship = Hull.default(), Hull.default(scale=s)
     assert ship.length == pytest.approx(40.0)
-    assert hydrostatics(ship).displacement_volume == pytest.approx(hydrostatics(model).displacement_volume * s**3,
-                                                                   rel=1e-12)
+    assert hydrostatics(ship).displacement_volume == pytest.approx(
+        hydrostatics(model).displacement_volume * s**3, rel=1e-12
+    )
     assert ship.block_coefficient == pytest.approx(model.block_coefficient, rel=1e-12)

@@ -30,7 +30,10 @@ def test_good_hull_builds():
         ((_sec(0.0), _sec(0.0)), r"not strictly increasing.*station 1"),
         ((_sec(0.0), _sec(1.0, y=[0.1, 0.5, 0.5])), r"station 1 \(x = 1 m\): the section is open"),
         ((_sec(0.0), _sec(1.0, y=[0.0, 0.5, 0.0, 0.5], z=[-0.5, -0.2, -0.2, -0.3])), "self-intersecting"),
-        ((_sec(0.0), _sec(1.0, deck=0.1)), r"station 1 \(x = 1 m\) point 2 \(z = 0\.3 m\) is above the deck line"),
+        (
+            (_sec(0.0), _sec(1.0, deck=0.1)),
+            r"station 1 \(x = 1 m\) point 2 \(z = 0\.3 m\) is above the deck line",
+        ),
         ((_sec(0.0), _sec(1.0, y=[0.0, np.nan, 0.5])), r"station 1 \(x = 1 m\) point 1 has a non-finite"),
         ((_sec(0.0), _sec(1.0, y=[0.0, -0.5, 0.5])), r"point 1 has y = -0\.5 m < 0"),
         ((_sec(0.0), _sec(1.0, z=[-0.5, 0.2, 0.1])), r"z decreases from point 1"),
@@ -65,13 +68,27 @@ def test_bad_attitude_and_waterline():
 @pytest.mark.parametrize(
     "call, err, match",
     [
-        (lambda: Hull.wigley(length=-1.0, beam=0.2, draft=0.1), InputError, r"length must be a finite number > 0"),
-        (lambda: Hull.prismatic(section="circle", beam=1, draft=0.5, length=1), UnknownOptionError,
-         r"'semicircle', 'rectangle', 'lewis'"),
-        (lambda: Hull.prismatic(section="semicircle", beam=1, draft=0.4, length=1), InputError, "draft = beam/2"),
+        (
+            lambda: Hull.wigley(length=-1.0, beam=0.2, draft=0.1),
+            InputError,
+            r"length must be a finite number > 0",
+        ),
+        (
+            lambda: Hull.prismatic(section="circle", beam=1, draft=0.5, length=1),
+            UnknownOptionError,
+            r"'semicircle', 'rectangle', 'lewis'",
+        ),
+        (
+            lambda: Hull.prismatic(section="semicircle", beam=1, draft=0.4, length=1),
+            InputError,
+            "draft = beam/2",
+        ),
         (lambda: Hull.prismatic(section="lewis", beam=1, draft=0.4, length=1), InputError, "needs sigma"),
-        (lambda: Hull.prismatic(section="lewis", beam=1, draft=0.4, length=1, sigma=0.2), HullGeometryError,
-         "not a valid section"),
+        (
+            lambda: Hull.prismatic(section="lewis", beam=1, draft=0.4, length=1, sigma=0.2),
+            HullGeometryError,
+            "not a valid section",
+        ),
         (lambda: Hull.journee_wigley(5), InputError, "1..4"),
         (lambda: Hull.default(scale=0), InputError, "scale"),
         (lambda: Hull.flat_plate(length=1.0, draft=0.0), InputError, "draft"),
@@ -83,7 +100,10 @@ def test_bad_constructor_arguments(call, err, match):
 
 
 HEADER = 'format = "seakeep-hull"\nversion = 1\n'
-STATIONS = "[[station]]\nx = 0.0\npoints = [[0.0, -0.5], [0.5, 0.3]]\n[[station]]\nx = 1.0\npoints = [[0.0, -0.5], [0.5, 0.3]]\n"
+STATIONS = (
+    "[[station]]\nx = 0.0\npoints = [[0.0, -0.5], [0.5, 0.3]]\n"
+    "[[station]]\nx = 1.0\npoints = [[0.0, -0.5], [0.5, 0.3]]\n"
+)
 
 
 @pytest.mark.parametrize(
@@ -91,7 +111,10 @@ STATIONS = "[[station]]\nx = 0.0\npoints = [[0.0, -0.5], [0.5, 0.3]]\n[[station]
     [
         ("this is = not [toml", "is not a TOML hull offsets file"),
         ('format = "other"\nversion = 1\n' + STATIONS, "expected format = 'seakeep-hull'"),
-        (HEADER + "[hull]\nunits = 'furlong'\n" + STATIONS, r"units = 'furlong' is not allowed; expected one of 'm', 'cm'"),
+        (
+            HEADER + "[hull]\nunits = 'furlong'\n" + STATIONS,
+            r"units = 'furlong' is not allowed; expected one of 'm', 'cm'",
+        ),
         (HEADER + "[hull]\nlenght = 2.0\n" + STATIONS, r"unknown key\(s\) lenght"),
         (HEADER + "[hull]\nz_reference = 'baseline'\ndraft = -0.1\n" + STATIONS, "negative or zero"),
         (HEADER + "[hull]\nz_reference = 'baseline'\n" + STATIONS, "needs draft"),

@@ -14,10 +14,13 @@ from seakeep.hydro import Hull, MassProperties, default_mass_properties, hydrost
 RHO, G = 1025.0, 9.81
 
 
-@pytest.mark.parametrize("make", [
-    lambda n: Hull.default(n_stations=n),
-    lambda n: Hull.journee_wigley(1, n_stations=n),
-])
+@pytest.mark.parametrize(
+    "make",
+    [
+        lambda n: Hull.default(n_stations=n),
+        lambda n: Hull.journee_wigley(1, n_stations=n),
+    ],
+)
 def test_hydrostatics_invariant_under_station_spacing(make):
     ref = hydrostatics(make(161), mass_properties=None)
     for n in (21, 41, 81):
@@ -26,7 +29,9 @@ def test_hydrostatics_invariant_under_station_spacing(make):
         assert hs.displacement_volume == pytest.approx(ref.displacement_volume, rel=1e-4)
         assert hs.waterplane_area == pytest.approx(ref.waterplane_area, rel=1e-4)
         assert hs.center_of_buoyancy[2] == pytest.approx(ref.center_of_buoyancy[2], rel=1e-4)
-        np.testing.assert_allclose(hs.stiffness, ref.stiffness, rtol=0, atol=2e-4 * np.abs(ref.stiffness).max())
+        np.testing.assert_allclose(
+            hs.stiffness, ref.stiffness, rtol=0, atol=2e-4 * np.abs(ref.stiffness).max()
+        )
 
 
 def _force_and_moment(hull, mp, heave, pitch):
@@ -136,7 +141,9 @@ def test_hull_file_units_direction_and_baseline(tmp_path):
     hull = Hull.from_file(path)
     ref = Hull.prismatic(section="rectangle", beam=B / 1000, draft=T / 1000, length=L / 1000)
     assert hull.length == pytest.approx(ref.length) and hull.draft == pytest.approx(ref.draft)
-    assert hydrostatics(hull).displacement_volume == pytest.approx(hydrostatics(ref).displacement_volume, rel=1e-12)
+    assert hydrostatics(hull).displacement_volume == pytest.approx(
+        hydrostatics(ref).displacement_volume, rel=1e-12
+    )
 
 
 def test_mass_matrix_from_kinetic_energy():
@@ -164,12 +171,16 @@ def test_default_mass_properties_float_the_default_vessel_without_warning():
 def test_mass_and_trim_imbalance_warn_with_their_threshold():
     hull = Hull.default()
     mp = default_mass_properties()
-    heavy = MassProperties(mass=1.05 * mp.mass, center_of_gravity=mp.center_of_gravity,
-                           radii_of_gyration=mp.radii_of_gyration)
+    heavy = MassProperties(
+        mass=1.05 * mp.mass, center_of_gravity=mp.center_of_gravity, radii_of_gyration=mp.radii_of_gyration
+    )
     with pytest.warns(MassBalanceWarning, match=r"differ by 5\.00 % \(threshold 1 %\)"):
         hydrostatics(hull, mass_properties=heavy)
-    aft = MassProperties(mass=mp.mass, center_of_gravity=(-0.05, 0.0, mp.center_of_gravity[2]),
-                         radii_of_gyration=mp.radii_of_gyration)
+    aft = MassProperties(
+        mass=mp.mass,
+        center_of_gravity=(-0.05, 0.0, mp.center_of_gravity[2]),
+        radii_of_gyration=mp.radii_of_gyration,
+    )
     with pytest.warns(MassBalanceWarning, match=r"threshold 0\.5 %"):
         hs = hydrostatics(hull, mass_properties=aft)
     # an aft G gives the yaw-roll term of an unbalanced body, m g x_G

@@ -10,8 +10,8 @@ import numpy as np
 import pytest
 
 from seakeep.errors import InputError
-from seakeep.hydro.cross2d import CrossSection
-from seakeep.hydro.interaction import control_surface, control_surface_term, particular_solutions
+from seakeep.hydro.twofive.cross import CrossSection
+from seakeep.hydro.twofive.interaction import control_surface, control_surface_term, particular_solutions
 
 C0 = 0.03  # dipole depth [m]
 R = 0.0625  # section radius [m]
@@ -81,8 +81,14 @@ def test_particular_solution_identity_does_not_depend_on_the_control_surface(sym
     pts_z = np.concatenate([cs.body_z, np.zeros_like(cs.fs_y)])
     phi_fs = (0.5 * np.exp(-(cs.fs_y - R) / R))[:, None]
     # direct: the body condition with m_j evaluated on the hull
-    _, dphi_b = particular_solutions(grad_s(cs.body_y, cs.body_z), hess_s(cs.body_y, cs.body_z), cs.body_y, cs.body_z,
-                                     0.0, normal=(cs.normal_y, cs.normal_z))
+    _, dphi_b = particular_solutions(
+        grad_s(cs.body_y, cs.body_z),
+        hess_s(cs.body_y, cs.body_z),
+        cs.body_y,
+        cs.body_z,
+        0.0,
+        normal=(cs.normal_y, cs.normal_z),
+    )
     phi_direct, dn_direct = cs.solve(dphi_b[:, [mode]], phi_fs)
     results = []
     for depth in (0.25 * R, R):
@@ -111,7 +117,12 @@ def test_control_surface_refuses_a_circle_that_cuts_the_hull():
     with pytest.raises(InputError, match="cuts the hull"):
         control_surface((0.1, 0.0), -0.1, depth=0.001, body=box)
     y, z = control_surface((R, 0.0), -R, depth=0.5 * R, body=(R * np.sin(th), -R * np.cos(th)))
-    assert y[0] == pytest.approx(R) and z[0] == pytest.approx(0.0) and y[-1] == 0.0 and z[-1] == pytest.approx(-1.5 * R)
+    assert (
+        y[0] == pytest.approx(R)
+        and z[0] == pytest.approx(0.0)
+        and y[-1] == 0.0
+        and z[-1] == pytest.approx(-1.5 * R)
+    )
 
 
 def test_field_influence_gives_the_potential_and_velocity_inside_the_fluid():
@@ -122,7 +133,7 @@ def test_field_influence_gives_the_potential_and_velocity_inside_the_fluid():
     g_b = grad_s(cs.body_y, cs.body_z)
     flux = g_b[:, 0] * cs.normal_y + g_b[:, 1] * cs.normal_z
     phi_f = phi_s(cs.fs_y, np.zeros_like(cs.fs_y))
-    body, dn, amp = cs.solve(flux[:, None], phi_f[:, None], dipole=True)
+    body, dn, amp = cs.solve_with_dipole(flux[:, None], phi_f[:, None])
     values = np.concatenate([body[:, 0], phi_f])
     fluxes = np.concatenate([flux, -dn[:, 0]])  # ∂φ/∂N into the fluid; on the surface −∂φ/∂n(up)
     ang = np.linspace(0.1, 1.4, 6)
@@ -130,7 +141,9 @@ def test_field_influence_gives_the_potential_and_velocity_inside_the_fluid():
         py, pz = rad * np.sin(ang), -rad * np.cos(ang)
         s, d, e, ds, dd, de = cs.influence(py, pz)
         phi = -(d @ values - s @ fluxes + amp[0] * e) / (2 * np.pi)
-        grad = -(np.einsum("fpk,p->fk", dd, values) - np.einsum("fpk,p->fk", ds, fluxes) + amp[0] * de) / (2 * np.pi)
+        grad = -(np.einsum("fpk,p->fk", dd, values) - np.einsum("fpk,p->fk", ds, fluxes) + amp[0] * de) / (
+            2 * np.pi
+        )
         exact = phi_s(py, pz)
         assert np.max(np.abs(phi - exact)) < 1e-3 * np.max(np.abs(exact))
         ge = grad_s(py, pz)

@@ -18,9 +18,11 @@ import pytest
 
 from seakeep.errors import ValidityWarning
 from seakeep.hydro import Hull, solve
-from seakeep.hydro.cross2d import CrossSection, far_field_flux_integral
-from seakeep.hydro.march import MarchSettings, march_radiation, radiation_coefficients
-from seakeep.hydro.section2d import resample_contour, solve_sections
+from seakeep.hydro.geometry.section import resample_contour
+from seakeep.hydro.section2d import solve_sections
+from seakeep.hydro.twofive.cross import CrossSection, far_field_flux_integral
+from seakeep.hydro.twofive.grid import MarchSettings
+from seakeep.hydro.twofive.radiation import march_radiation, radiation_coefficients
 
 RHO, G = 1025.0, 9.81
 
@@ -48,7 +50,9 @@ def test_far_field_flux_integral_against_quadrature():
 
     for a, c, b, p in ((0.5, -0.3, 2.0, 2), (1.9, 0.0, 2.0, 2), (0.0, -1.0, 3.0, 3), (2.9, -0.01, 3.0, 3)):
         ref = quad(lambda y: 0.5 * math.log((y - a) ** 2 + c * c) / y**p, b, np.inf, limit=200)[0]
-        assert far_field_flux_integral(np.array(a), np.array(c), b, p) == pytest.approx(ref, rel=1e-6, abs=1e-9)
+        assert far_field_flux_integral(np.array(a), np.array(c), b, p) == pytest.approx(
+            ref, rel=1e-6, abs=1e-9
+        )
 
 
 @pytest.fixture(scope="module")
@@ -57,9 +61,16 @@ def prismatic():
     nu = np.array([0.25, 0.5, 1.0, 2.0])
     w = np.sqrt(nu * G / r)
     length = u * 46 / w.min()
-    hull = Hull.prismatic(section="semicircle", beam=2 * r, draft=r, length=length, n_stations=3, n_points=400)
+    hull = Hull.prismatic(
+        section="semicircle", beam=2 * r, draft=r, length=length, n_stations=3, n_points=400
+    )
     res = march_radiation(hull, w, forward_speed=u, settings=MarchSettings(n_body=24))
-    am, bm, sam, sbm, x = radiation_coefficients(res, forward_speed=u, dofs=("Sway", "Heave"))
+    rc = radiation_coefficients(res, dofs=("Sway", "Heave"))
+    sam, sbm, x = (
+        rc.section_added_mass,
+        rc.section_radiation_damping,
+        rc.x,
+    )
     ref = solve_sections([(hull.calm.sections[1].y, hull.calm.sections[1].z)], w, n_panels=64)
     return dict(nu=nu, w=w, u=u, x=x, sam=sam, sbm=sbm, ref=ref, res=res)
 
@@ -153,12 +164,14 @@ def test_michell_scales_like_froude_similarity():
     small = Hull.wigley(length=1.0, beam=0.1, draft=0.0625, n_stations=41)
     big = small.scaled(2.0)
     u = 0.5 * math.sqrt(G)
-    assert michell_resistance(big, u * math.sqrt(2)) == pytest.approx(8 * michell_resistance(small, u), rel=1e-6)
+    assert michell_resistance(big, u * math.sqrt(2)) == pytest.approx(
+        8 * michell_resistance(small, u), rel=1e-6
+    )
 
 
 def test_steady_flow_of_a_prismatic_body_is_zero():
     """A body of constant section makes no steady disturbance in the 2.5D theory (U n1 = 0)."""
-    from seakeep.hydro.march import solve_steady
+    from seakeep.hydro.twofive.steady import solve_steady
 
     hull = Hull.prismatic(section="semicircle", beam=1.0, draft=0.5, length=5.0, n_stations=5)
     flow = solve_steady(hull, forward_speed=4.0)  # Fn 0.57
@@ -171,7 +184,7 @@ def test_a_dry_transom_adds_its_missing_hydrostatic_force():
     the share of the steady resistance the 2.5D hull pressure cannot give; a closed stern has
     none; the default vessel's immersed transom at Fn 1.14 and the seed's trim has its share
     (docs/validation.md §4)."""
-    from seakeep.hydro.march import solve_steady
+    from seakeep.hydro.twofive.steady import solve_steady
 
     box = Hull.prismatic(section="rectangle", beam=0.2, draft=0.1, length=2.0, n_stations=5)
     flow = solve_steady(box, forward_speed=5.0, rho=1000.0)
@@ -180,8 +193,12 @@ def test_a_dry_transom_adds_its_missing_hydrostatic_force():
     wig = solve_steady(Hull.wigley(length=1.0, beam=0.1, draft=0.0625, n_stations=41), forward_speed=3.0)
     assert wig.transom_resistance == 0.0
     hull = Hull.default(n_stations=41)
-    flow = solve_steady(hull, forward_speed=1.14 * math.sqrt(G * hull.length), pitch=-math.radians(1.62), rho=1000.0)
-    assert flow.pressure_resistance == pytest.approx(flow.wave_resistance + flow.transom_resistance, rel=1e-12)
+    flow = solve_steady(
+        hull, forward_speed=1.14 * math.sqrt(G * hull.length), pitch=-math.radians(1.62), rho=1000.0
+    )
+    assert flow.pressure_resistance == pytest.approx(
+        flow.wave_resistance + flow.transom_resistance, rel=1e-12
+    )
     assert flow.transom_resistance > 0
 
 
@@ -193,14 +210,26 @@ def test_kramers_kronig_residual_of_the_2p5d_theory_is_small():
 
     hull = Hull.default(n_stations=31)
     u = 0.57 * math.sqrt(G * hull.length)
-    ds = solve(hull, forward_speed=u, omega=np.geomspace(1.5, 60.0, 60), theory="2.5d-linear", dofs=("Heave", "Pitch"))
+    ds = solve(
+        hull,
+        forward_speed=u,
+        omega=np.geomspace(1.5, 60.0, 60),
+        theory="2.5d-linear",
+        dofs=("Heave", "Pitch"),
+    )
     assert float(kramers_kronig_residual(ds).max()) < 0.01
 
 
 def test_2p5d_dataset_takes_its_excitation_from_stf():
     hull = Hull.default(n_stations=15)
-    kw = dict(forward_speed=2.5, omega=np.linspace(3.0, 25.0, 8), wave_omega=[2.0, 4.0], wave_direction=[math.pi],
-              dofs=("Heave", "Pitch"), n_panels=12)
+    kw = dict(
+        forward_speed=2.5,
+        omega=np.linspace(3.0, 25.0, 8),
+        wave_omega=[2.0, 4.0],
+        wave_direction=[math.pi],
+        dofs=("Heave", "Pitch"),
+        n_panels=12,
+    )
     a = solve(hull, theory="2.5d-linear", **kw)
     b = solve(hull, theory="stf", **kw)
     # the same STF excitation; the 2D problems behind it are solved on slightly different internal
@@ -217,8 +246,10 @@ def test_slender_body_resistance_tends_to_michell_at_high_froude_number():
     from seakeep.hydro.michell import michell_resistance, slender_body_resistance
 
     hull = Hull.wigley(length=1.0, beam=0.04, draft=0.25, n_stations=41)
-    ratios = [slender_body_resistance(hull, fn * math.sqrt(G)) / michell_resistance(hull, fn * math.sqrt(G))
-              for fn in (0.7, 1.0, 2.0)]
+    ratios = [
+        slender_body_resistance(hull, fn * math.sqrt(G)) / michell_resistance(hull, fn * math.sqrt(G))
+        for fn in (0.7, 1.0, 2.0)
+    ]
     assert ratios[0] < ratios[1] < ratios[2] < 1.0
     assert ratios[2] == pytest.approx(1.0, abs=0.02)
 
@@ -252,8 +283,10 @@ def test_finite_beam_resistance_tends_to_the_thin_hull_form_as_the_beam_vanishes
     ratios = []
     for beam in (0.02, 0.01, 0.005):
         hull = Hull.wigley(length=1.0, beam=beam, draft=0.25, n_stations=81)
-        ratios.append(solve_steady(hull, forward_speed=u, rho=1000.0).wave_resistance
-                      / slender_body_resistance(hull, u, rho=1000.0))
+        ratios.append(
+            solve_steady(hull, forward_speed=u, rho=1000.0).wave_resistance
+            / slender_body_resistance(hull, u, rho=1000.0)
+        )
     np.testing.assert_allclose(ratios, 1.0, atol=0.01)
     assert abs(ratios[2] - ratios[1]) < abs(ratios[1] - ratios[0]) + 1e-3
 

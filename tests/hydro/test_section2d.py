@@ -6,8 +6,8 @@ import math
 import numpy as np
 import pytest
 
-from seakeep.hydro.greens2d import exp_e1, wave_part, wave_part_gradient
-from seakeep.hydro.section2d import solve_sections
+from seakeep.hydro.section2d.greens import exp_e1, wave_part, wave_part_gradient
+from seakeep.hydro.section2d.solver import solve_sections
 
 RHO, G = 1025.0, 9.81
 
@@ -36,7 +36,11 @@ def test_green_function_is_harmonic_satisfies_the_free_surface_and_radiates():
     k, eta, zeta = 1.3, 0.3, -0.4
 
     def green(y, z):
-        return np.log(np.hypot(y - eta, z - zeta)) + np.log(np.hypot(y - eta, z + zeta)) + wave_part(k, y, z, eta, zeta)
+        return (
+            np.log(np.hypot(y - eta, z - zeta))
+            + np.log(np.hypot(y - eta, z + zeta))
+            + wave_part(k, y, z, eta, zeta)
+        )
 
     y, z, h = 1.1, -0.7, 1e-3
     lap = (green(y + h, z) + green(y - h, z) + green(y, z + h) + green(y, z - h) - 4 * green(y, z)) / h**2
@@ -48,8 +52,12 @@ def test_green_function_is_harmonic_satisfies_the_free_surface_and_radiates():
     assert far == pytest.approx(1.0, abs=1e-3)  # an outgoing wave e^{i(wt - k|y|)}
     gy, gzz = wave_part_gradient(k, y, z, eta, zeta)
     e = 1e-6
-    assert gy == pytest.approx((wave_part(k, y + e, z, eta, zeta) - wave_part(k, y - e, z, eta, zeta)) / (2 * e), rel=1e-6)
-    assert gzz == pytest.approx((wave_part(k, y, z + e, eta, zeta) - wave_part(k, y, z - e, eta, zeta)) / (2 * e), rel=1e-6)
+    assert gy == pytest.approx(
+        (wave_part(k, y + e, z, eta, zeta) - wave_part(k, y - e, z, eta, zeta)) / (2 * e), rel=1e-6
+    )
+    assert gzz == pytest.approx(
+        (wave_part(k, y, z + e, eta, zeta) - wave_part(k, y, z - e, eta, zeta)) / (2 * e), rel=1e-6
+    )
 
 
 # ----------------------------------------------------------------------------- limits and energy
@@ -95,7 +103,11 @@ def test_high_frequency_limits_semicircle():
     assert s.damping[0, -1, 1, 1] / (norm * math.sqrt(10 * G)) < 2e-3
 
 
-@pytest.mark.parametrize("contour", [semicircle(), rectangle(2.0, 1.0), rectangle(1.0, 1.0)], ids=["semicircle", "box B/T=2", "box B/T=1"])
+@pytest.mark.parametrize(
+    "contour",
+    [semicircle(), rectangle(2.0, 1.0), rectangle(1.0, 1.0)],
+    ids=["semicircle", "box B/T=2", "box B/T=1"],
+)
 def test_damping_equals_radiated_energy(contour):
     """b_jj = ρ g² |A|² / ω³ (power radiated to both sides), heave and sway."""
     b = 2 * contour[0].max()
@@ -157,8 +169,10 @@ def test_convergence_with_panels():
     norm = RHO * math.pi / 2
     for mode, m in (("heave", 1), ("sway", 0)):
         a, _ = u.semicircle_coefficients(mode, nu)
-        err = [np.abs(solve_sections([semicircle()], w, n_panels=n).added_mass[0, :, m, m] / norm / a - 1).max()
-               for n in (12, 24, 48)]
+        err = [
+            np.abs(solve_sections([semicircle()], w, n_panels=n).added_mass[0, :, m, m] / norm / a - 1).max()
+            for n in (12, 24, 48)
+        ]
         assert err[1] < err[0] / 1.6 and err[2] < err[1] / 1.6, err
 
 

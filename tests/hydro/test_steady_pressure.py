@@ -14,9 +14,9 @@ import numpy as np
 import pytest
 
 from seakeep.hydro import Hull, solve_steady
-from seakeep.hydro.cross2d import CrossSection
-from seakeep.hydro.march import MarchSettings
-from seakeep.hydro.moving_body import ContourMotion, potential_rate
+from seakeep.hydro.twofive.cross import CrossSection
+from seakeep.hydro.twofive.grid import MarchSettings
+from seakeep.hydro.twofive.moving_body import ContourMotion, potential_rate
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "oracles"))
 from rhombus import wedge_force_coefficient  # noqa: E402
@@ -48,8 +48,14 @@ def test_v_prism_sectional_force_is_the_self_similar_wedge_entry(deadrise):
     u, rho = 10.0, 1000.0
     # g = 0.01: U² tan τ / (g x tan β) > 1000; the default surface width scales with U²/g, so the
     # width is given (the g → 0 surface carries φ = 0 and the closure only needs a few beams)
-    flow = solve_steady(hull, forward_speed=u, pitch=-TRIM, g=0.01, rho=rho,
-                        settings=MarchSettings(fs_width=8.0, fs_panel_max=0.05))
+    flow = solve_steady(
+        hull,
+        forward_speed=u,
+        pitch=-TRIM,
+        g=0.01,
+        rho=rho,
+        settings=MarchSettings(fs_width=8.0, fs_panel_max=0.05),
+    )
     x, f3 = flow.vertical_force_per_length
     x, f3 = x[x < X_ENTRY - 1e-9], f3[x < X_ENTRY - 1e-9]
     v = u * math.tan(TRIM)
@@ -87,11 +93,17 @@ def _solved(t, fs_phi):
         return 0.5 * (vvy[:-1] + vvy[1:]) * lz / ln - 0.5 * (vvz[:-1] + vvz[1:]) * ly / ln
 
     flux = vn(y, z, vy, vz)
-    vyp, vzp = (np.array(_contour(t + 2 * h)[0]) - y) / (2 * h), (np.array(_contour(t + 2 * h)[1]) - z) / (2 * h)
-    vym, vzm = (y - np.array(_contour(t - 2 * h)[0])) / (2 * h), (z - np.array(_contour(t - 2 * h)[1])) / (2 * h)
+    vyp, vzp = (
+        (np.array(_contour(t + 2 * h)[0]) - y) / (2 * h),
+        (np.array(_contour(t + 2 * h)[1]) - z) / (2 * h),
+    )
+    vym, vzm = (
+        (y - np.array(_contour(t - 2 * h)[0])) / (2 * h),
+        (z - np.array(_contour(t - 2 * h)[1])) / (2 * h),
+    )
     dvn = (vn(yp, zp, vyp, vzp) - vn(ym, zm, vym, vzm)) / (2 * h)
     phi_f = fs_phi(cs.fs_y, t)
-    body, dn, amp = cs.solve(flux[:, None], phi_f[:, None], dipole=True)
+    body, dn, amp = cs.solve_with_dipole(flux[:, None], phi_f[:, None])
     return cs, ContourMotion(y=y, z=z, vy=vy, vz=vz, dvn_dt=dvn), flux, body[:, 0], phi_f, dn[:, 0], amp[0]
 
 
@@ -111,7 +123,7 @@ def test_the_rate_problem_gives_dphi_dt_at_fixed_points():
     of the largest |φ_t| at points 0.06–0.12 of the half-beam off the hull."""
 
     def fs_phi(y, t):
-        return (1.0 + t) * 0.05 * np.exp(-((y - 0.4) / 0.6) ** 2)
+        return (1.0 + t) * 0.05 * np.exp(-(((y - 0.4) / 0.6) ** 2))
 
     t0, dt = 0.0, 1e-4
     cs, motion, flux, body, phi_f, dn, amp = _solved(t0, fs_phi)
@@ -119,7 +131,9 @@ def test_the_rate_problem_gives_dphi_dt_at_fixed_points():
     sel = np.arange(2, cs.body_y.size - 2, 3)
     pts = []
     for off in (0.06, 0.12):
-        pts.append((cs.body_y[sel] + off * 0.5 * cs.normal_y[sel], cs.body_z[sel] + off * 0.5 * cs.normal_z[sel]))
+        pts.append(
+            (cs.body_y[sel] + off * 0.5 * cs.normal_y[sel], cs.body_z[sel] + off * 0.5 * cs.normal_z[sel])
+        )
     py = np.concatenate([p[0] for p in pts])
     pz = np.concatenate([p[1] for p in pts])
     keep = pz < -0.02
@@ -131,8 +145,11 @@ def test_the_rate_problem_gives_dphi_dt_at_fixed_points():
     phi_t = (fd[0] - fd[1]) / (2 * dt)
     chi_fs_flux = -rate.chi_fs_dphidz
     s, d, e, *_ = cs.influence(py, pz)
-    chi = -(d @ np.concatenate([rate.chi_body, rate.chi_fs]) - s @ np.concatenate([rate.chi_flux, chi_fs_flux])
-            + rate.chi_dipole * e) / (2 * np.pi)
+    chi = -(
+        d @ np.concatenate([rate.chi_body, rate.chi_fs])
+        - s @ np.concatenate([rate.chi_flux, chi_fs_flux])
+        + rate.chi_dipole * e
+    ) / (2 * np.pi)
     _, grad = _field(cs, body, flux, phi_f, dn, amp, py, pz)
     wy, wz = rate.velocity(py, pz)
     assert rate.field[1] != 0.0  # the section is not a wedge: both parts of W are used
@@ -152,7 +169,7 @@ def test_below_the_theory_s_froude_range_it_warns_and_flags_the_dataset():
     Wigley III at Fn 0.3 passes the τ > 1/4 mask at every frequency and is still outside."""
     from seakeep.errors import ValidityWarning
     from seakeep.hydro import solve
-    from seakeep.hydro.march import FN_MIN
+    from seakeep.hydro.twofive.validity import FN_MIN
 
     hull = Hull.wigley(length=3.0, beam=0.3, draft=0.1875, n_stations=21)
     u = 0.3 * math.sqrt(9.81 * 3.0)
@@ -164,13 +181,21 @@ def test_below_the_theory_s_froude_range_it_warns_and_flags_the_dataset():
     assert ds.attrs["froude_number_min"] == FN_MIN == 0.5 and "Michell" in ds.attrs["froude_number_source"]
     with pytest.warns(ValidityWarning, match="Froude number"):
         solve_steady(hull, forward_speed=u)
-    fast = solve(hull, forward_speed=0.6 * math.sqrt(9.81 * 3.0), omega=omega, theory="2.5d-linear", dofs=("Heave",),
-                 n_panels=12)
+    fast = solve(
+        hull,
+        forward_speed=0.6 * math.sqrt(9.81 * 3.0),
+        omega=omega,
+        theory="2.5d-linear",
+        dofs=("Heave",),
+        n_panels=12,
+    )
     assert fast.attrs["froude_number_valid"] == 1
 
 
-@pytest.mark.parametrize("beam, draft, fn, tol", [(0.01, 0.25, 1.0, 0.005), (0.01, 0.25, 2.0, 0.005),
-                                                  (0.1, 0.0625, 1.0, 0.02), (0.1, 0.0625, 2.0, 0.02)])
+@pytest.mark.parametrize(
+    "beam, draft, fn, tol",
+    [(0.01, 0.25, 1.0, 0.005), (0.01, 0.25, 2.0, 0.005), (0.1, 0.0625, 1.0, 0.02), (0.1, 0.0625, 2.0, 0.02)],
+)
 def test_the_march_conserves_energy(beam, draft, fn, tol):
     """The linear 2D+t problem conserves energy exactly: the work of the Bernoulli pressure on the
     moving contour (the linear pressure's resistance plus the quadratic term's) and the surface
@@ -197,8 +222,11 @@ def test_trimmed_default_vessel_is_converged_and_smooth():
     runs = []
     for nst, kw in ((41, {}), (81, {}), (161, {}), (81, {"n_body": 48}), (81, {"dx": 0.005})):
         hull = Hull.default(n_stations=nst)
-        runs.append(solve_steady(hull, forward_speed=u, pitch=-math.radians(1.62), rho=1000.0,
-                                 settings=MarchSettings(**kw)))
+        runs.append(
+            solve_steady(
+                hull, forward_speed=u, pitch=-math.radians(1.62), rho=1000.0, settings=MarchSettings(**kw)
+            )
+        )
     for name in ("vertical_force", "pitch_moment", "wave_resistance"):
         vals = np.array([getattr(f, name) for f in runs])
         ref = vals[2]  # 161 stations
@@ -223,13 +251,13 @@ def _graded_wedge(deadrise, n_body):
     """A wedge of unit depth with cosine-spaced body nodes (resample_contour, as the march) and
     the free surface graded towards the waterline point from a sixteenth of the nominal first
     panel (the grading the steady march does not use yet: see STEADY_CORNER_GRADING)."""
-    from seakeep.hydro.march import _fs_offsets
-    from seakeep.hydro.section2d import resample_contour
+    from seakeep.hydro.geometry.section import resample_contour
+    from seakeep.hydro.twofive.grid import fs_offsets
 
     c = 1.0 / math.tan(deadrise)
     y, z = resample_contour(np.array([0.0, c]), np.array([-1.0, 0.0]), n_body)
     h0 = max(math.hypot(y[-1] - y[-2], z[-1] - z[-2]), c / n_body)
-    offs = _fs_offsets(20 * max(c, 1.0), h0, 0.5 * max(c, 1.0), 1.08, 9.81, 1e9, 1.0 / 16.0)
+    offs = fs_offsets(20 * max(c, 1.0), h0, 0.5 * max(c, 1.0), 1.08, 9.81, 1e9, 1.0 / 16.0)
     return CrossSection.build(y, z, y[-1] + offs, symmetric=True), y, z
 
 
@@ -248,8 +276,9 @@ def test_near_the_waterline_point_the_potential_follows_the_corner_exponent(flar
     body, _ = cs.solve((-cs.normal_z)[:, None], np.zeros((cs.fs_y.size, 1)))
     r = np.hypot(cs.body_y - y[-1], cs.body_z - z[-1]) / math.hypot(y[-1], z[0])
     near = r < 0.1
-    (a, lam, b), _ = curve_fit(lambda rr, a, lam, b: a * rr**lam + b * rr, r[near], body[near, 0], p0=(-1.0, 0.6, 0.0),
-                               maxfev=20000)
+    (a, lam, b), _ = curve_fit(
+        lambda rr, a, lam, b: a * rr**lam + b * rr, r[near], body[near, 0], p0=(-1.0, 0.6, 0.0), maxfev=20000
+    )
     assert lam == pytest.approx(math.pi / (2 * (math.pi / 2 + math.radians(flare_deg))), abs=0.03)
 
 
@@ -262,12 +291,12 @@ def test_first_surface_panel_is_exact_to_one_percent_at_the_waterline_point():
     sys.path.insert(0, str(Path(__file__).resolve().parent))
     from test_interaction import R, grad_s, phi_s
 
-    from seakeep.hydro.march import _fs_offsets
+    from seakeep.hydro.twofive.grid import fs_offsets
 
     n = 32
     th = 0.5 * np.pi * 0.5 * (1 - np.cos(np.pi * np.arange(n + 1) / n))
     by, bz = R * np.sin(th), -R * np.cos(th)
-    offs = _fs_offsets(40 * R, 0.1 * R, 0.5 * R, 1.08, 9.81, 1e9)
+    offs = fs_offsets(40 * R, 0.1 * R, 0.5 * R, 1.08, 9.81, 1e9)
     cs = CrossSection.build(by, bz, R + offs, symmetric=True)
     g_b = grad_s(cs.body_y, cs.body_z)
     flux = g_b[:, 0] * cs.normal_y + g_b[:, 1] * cs.normal_z

@@ -8,7 +8,7 @@ import pytest
 from scipy.integrate import simpson
 
 from seakeep.hydro import Hull, default_mass_properties, hydrostatics, rao, solve
-from seakeep.hydro.section2d import solve_sections
+from seakeep.hydro.section2d.solver import solve_sections
 from seakeep.hydro.strip import DOFS, strip_radiation
 
 RHO, G = 1025.0, 9.81
@@ -30,8 +30,13 @@ def _stf_table(x, w, sol, u):
     ia = 0  # the aftmost station (the transom)
     xa = x[ia]
     out = {}
-    for (k, j), (pk, pj) in {("Heave", "Heave"): (1, 1), ("Sway", "Sway"): (0, 0), ("Sway", "Roll"): (0, 2),
-                             ("Roll", "Sway"): (2, 0), ("Roll", "Roll"): (2, 2)}.items():
+    for (k, j), (pk, pj) in {
+        ("Heave", "Heave"): (1, 1),
+        ("Sway", "Sway"): (0, 0),
+        ("Sway", "Roll"): (0, 2),
+        ("Roll", "Sway"): (2, 0),
+        ("Roll", "Roll"): (2, 2),
+    }.items():
         a = sol.added_mass[:, :, pk, pj].T  # (W, S)
         b = sol.damping[:, :, pk, pj].T
         a0, b0 = simpson(a, x=x, axis=-1), simpson(b, x=x, axis=-1)
@@ -41,17 +46,30 @@ def _stf_table(x, w, sol, u):
         r = u / w**2
         out[(k, j)] = (a0 - r * ba, b0 + u * aa)
         if (k, j) == ("Heave", "Heave"):
-            out[("Heave", "Pitch")] = (-xa0 - r * b0 + r * xa * ba - r * u * aa, -xb0 + u * a0 - u * xa * aa - r * u * ba)
+            out[("Heave", "Pitch")] = (
+                -xa0 - r * b0 + r * xa * ba - r * u * aa,
+                -xb0 + u * a0 - u * xa * aa - r * u * ba,
+            )
             out[("Pitch", "Heave")] = (-xa0 + r * b0 + r * xa * ba, -xb0 - u * a0 - u * xa * aa)
-            out[("Pitch", "Pitch")] = (x2a + r * u * a0 - r * xa**2 * ba + r * u * xa * aa,
-                                       x2b + r * u * b0 + u * xa**2 * aa + r * u * xa * ba)
+            out[("Pitch", "Pitch")] = (
+                x2a + r * u * a0 - r * xa**2 * ba + r * u * xa * aa,
+                x2b + r * u * b0 + u * xa**2 * aa + r * u * xa * ba,
+            )
         if (k, j) == ("Sway", "Sway"):
-            out[("Sway", "Yaw")] = (xa0 + r * b0 - r * xa * ba + r * u * aa, xb0 - u * a0 + u * xa * aa + r * u * ba)
+            out[("Sway", "Yaw")] = (
+                xa0 + r * b0 - r * xa * ba + r * u * aa,
+                xb0 - u * a0 + u * xa * aa + r * u * ba,
+            )
             out[("Yaw", "Sway")] = (xa0 - r * b0 - r * xa * ba, xb0 + u * a0 + u * xa * aa)
-            out[("Yaw", "Yaw")] = (x2a + r * u * a0 - r * xa**2 * ba + r * u * xa * aa,
-                                   x2b + r * u * b0 + u * xa**2 * aa + r * u * xa * ba)
+            out[("Yaw", "Yaw")] = (
+                x2a + r * u * a0 - r * xa**2 * ba + r * u * xa * aa,
+                x2b + r * u * b0 + u * xa**2 * aa + r * u * xa * ba,
+            )
         if (k, j) == ("Roll", "Sway"):  # A46 uses the 2D a42 (roll force of sway motion) ...
-            out[("Roll", "Yaw")] = (xa0 + r * b0 - r * xa * ba + r * u * aa, xb0 - u * a0 + u * xa * aa + r * u * ba)
+            out[("Roll", "Yaw")] = (
+                xa0 + r * b0 - r * xa * ba + r * u * aa,
+                xb0 - u * a0 + u * xa * aa + r * u * ba,
+            )
         if (k, j) == ("Sway", "Roll"):  # ... and A64 the 2D a24 (STF write a24 for both: a24 = a42)
             out[("Yaw", "Roll")] = (xa0 - r * b0 - r * xa * ba, xb0 + u * a0 + u * xa * aa)
     return out
@@ -66,8 +84,12 @@ def test_stf_reproduces_the_published_table_with_transom_terms(default_sections,
         ik, ij = DOFS.index(k), DOFS.index(j)
         scale_a = np.abs(res.added_mass[:, ik, ik] * res.added_mass[:, ij, ij]) ** 0.5
         scale_b = np.abs(res.damping[:, ik, ik] * res.damping[:, ij, ij]) ** 0.5
-        np.testing.assert_allclose(res.added_mass[:, ik, ij], a_ref, rtol=1e-9, atol=1e-12 * scale_a.max(), err_msg=f"A{k}{j}")
-        np.testing.assert_allclose(res.damping[:, ik, ij], b_ref, rtol=1e-9, atol=1e-12 * scale_b.max(), err_msg=f"B{k}{j}")
+        np.testing.assert_allclose(
+            res.added_mass[:, ik, ij], a_ref, rtol=1e-9, atol=1e-12 * scale_a.max(), err_msg=f"A{k}{j}"
+        )
+        np.testing.assert_allclose(
+            res.damping[:, ik, ij], b_ref, rtol=1e-9, atol=1e-12 * scale_b.max(), err_msg=f"B{k}{j}"
+        )
 
 
 def test_ordinary_strip_method_has_no_speed_terms_on_the_damping_part(default_sections):
@@ -113,8 +135,14 @@ def test_zero_speed_matrices_are_symmetric():
         assert np.all(np.abs(m - np.swapaxes(m, 1, 2)) <= 0.02 * scale + 1e-12 * np.abs(m).max())
 
 
-@pytest.mark.parametrize("make", [lambda n: Hull.wigley(length=2.0, beam=0.2, draft=0.125, n_stations=n),
-                                  lambda n: Hull.default(n_stations=n)], ids=["wigley", "default (transom)"])
+@pytest.mark.parametrize(
+    "make",
+    [
+        lambda n: Hull.wigley(length=2.0, beam=0.2, draft=0.125, n_stations=n),
+        lambda n: Hull.default(n_stations=n),
+    ],
+    ids=["wigley", "default (transom)"],
+)
 def test_sectional_distributions_integrate_to_the_totals(make):
     """The sectional distributions are the local pressure force per metre, w(iωH − U dH/dx); they
     integrate to the totals, transom terms included. The x-derivative is a second-order
@@ -125,7 +153,10 @@ def test_sectional_distributions_integrate_to_the_totals(make):
     for n in (21, 41):
         ds = solve(make(n), forward_speed=1.5, omega=np.linspace(3, 15, 4), keep_sections=True, n_panels=16)
         e = 0.0
-        for total, sec in (("added_mass", "section_added_mass"), ("radiation_damping", "section_radiation_damping")):
+        for total, sec in (
+            ("added_mass", "section_added_mass"),
+            ("radiation_damping", "section_radiation_damping"),
+        ):
             integ = simpson(ds[sec].values, x=ds["x"].values, axis=0)
             ref = ds[total].values
             e = max(e, np.abs(integ - ref).max() / np.abs(ref).max())
@@ -141,8 +172,14 @@ def head_sea_default():
     u = 0.57 * math.sqrt(G * hull.length)
     out = {}
     for speed in (0.0, u):
-        out[speed] = solve(hull, forward_speed=speed, omega=np.geomspace(0.05, 30.0, 40), wave_omega=w0,
-                           wave_direction=[math.pi, 0.75 * math.pi, 0.5 * math.pi, 0.25 * math.pi], n_panels=16)
+        out[speed] = solve(
+            hull,
+            forward_speed=speed,
+            omega=np.geomspace(0.05, 30.0, 40),
+            wave_omega=w0,
+            wave_direction=[math.pi, 0.75 * math.pi, 0.5 * math.pi, 0.25 * math.pi],
+            n_panels=16,
+        )
     return hull, out
 
 
@@ -154,9 +191,11 @@ def test_long_wave_excitation_is_the_hydrostatic_force_of_the_tilted_surface(hea
     in heave and 14 % of the small pitch moment C53 at λ/L ≈ 10⁴."""
     hull, data = head_sea_default
     for speed, ds in data.items():
-        c = ds.hydrostatic_stiffness.sel(influenced_dof=["Heave", "Pitch"], radiating_dof=["Heave", "Pitch"]).values
+        c = ds.hydrostatic_stiffness.sel(
+            influenced_dof=["Heave", "Pitch"], radiating_dof=["Heave", "Pitch"]
+        ).values
         sub = ds.sel(wave_direction=math.pi, wave_omega=ds.wave_omega[:4])
-        k = sub.wave_omega.values ** 2 / G
+        k = sub.wave_omega.values**2 / G
         ref = c @ np.array([np.ones_like(k), -1j * k])
         f = sub.excitation_force.sel(influenced_dof=["Heave", "Pitch"]).values.T
         err = np.abs(f - ref) / np.abs(ref)
@@ -190,8 +229,14 @@ def test_long_wave_raos_follow_the_wave(head_sea_default):
 def test_port_and_starboard_headings_mirror_each_other(head_sea_default):
     """β and −β: vertical-plane forces equal, lateral (sway, roll, yaw) forces opposite."""
     hull = Hull.default(n_stations=21)
-    ds = solve(hull, forward_speed=2.0, omega=np.linspace(1, 30, 8), wave_omega=np.linspace(1, 8, 5),
-               wave_direction=[0.75 * math.pi, -0.75 * math.pi], n_panels=16)
+    ds = solve(
+        hull,
+        forward_speed=2.0,
+        omega=np.linspace(1, 30, 8),
+        wave_omega=np.linspace(1, 8, 5),
+        wave_direction=[0.75 * math.pi, -0.75 * math.pi],
+        n_panels=16,
+    )
     f = ds.excitation_force.values
     for i, d in enumerate(ds.influenced_dof.values):
         sign = 1 if d in ("Heave", "Pitch") else -1
@@ -206,9 +251,20 @@ def test_beam_sea_section_loads_satisfy_haskind(dof, m):
     r = 0.5
     hull = Hull.prismatic(section="semicircle", beam=2 * r, draft=r, length=1.0, n_stations=3, n_points=200)
     w0 = np.sqrt(np.array([0.2, 0.5, 1.0, 2.0]) * G / r)
-    ds = solve(hull, forward_speed=0.0, omega=w0, wave_omega=w0, wave_direction=[math.pi / 2], keep_sections=True,
-               n_panels=48)
-    f = (ds.section_Froude_Krylov_force + ds.section_diffraction_force).sel(influenced_dof=dof).values[1, :, 0]
+    ds = solve(
+        hull,
+        forward_speed=0.0,
+        omega=w0,
+        wave_omega=w0,
+        wave_direction=[math.pi / 2],
+        keep_sections=True,
+        n_panels=48,
+    )
+    f = (
+        (ds.section_Froude_Krylov_force + ds.section_diffraction_force)
+        .sel(influenced_dof=dof)
+        .values[1, :, 0]
+    )
     sol = solve_sections([(s.y, s.z) for s in hull.calm.sections[1:2]], w0, n_panels=48)
     k = w0**2 / G
     np.testing.assert_allclose(np.abs(f), RHO * G * sol.wave_amplitude_ratio[0, :, m] / k, rtol=0.01)

@@ -16,7 +16,7 @@ point). Its flat-plate limit is von Kármán's f3 = π ρ V² h / tan² β.
 fluid — no free surface, no far-field closure, no marching, panels graded towards the four
 vertices (where the flow is singular) — and extrapolated in the panel count (Richardson, the
 error falls like 1/n² with this grading). It shares only the closed-form panel integrals of
-:func:`seakeep.hydro.panels.ln_integral` with the code under test.
+:func:`seakeep.hydro.section2d.panels.ln_integral` with the code under test.
 """
 
 from __future__ import annotations
@@ -25,7 +25,7 @@ import math
 
 import numpy as np
 
-from seakeep.hydro.panels import ln_integral
+from seakeep.hydro.section2d.panels import ln_integral
 
 
 def _rhombus(beta, n):

@@ -22,7 +22,6 @@ from functools import lru_cache
 
 import numpy as np
 from scipy.interpolate import CubicSpline
-
 from ursell_multipole import semicircle_coefficients
 
 

@@ -19,7 +19,8 @@ import pytest
 from scipy.integrate import quad
 
 _spec = importlib.util.spec_from_file_location(
-    "ursell_multipole", Path(__file__).with_name("ursell_multipole.py"))
+    "ursell_multipole", Path(__file__).with_name("ursell_multipole.py")
+)
 um = importlib.util.module_from_spec(_spec)
 _spec.loader.exec_module(um)
 
@@ -33,7 +34,9 @@ MODES = ("heave", "sway")
 @pytest.mark.parametrize("x, y", [(0.0, 1.0), (0.6, 0.8), (0.98, 0.2), (-2.5, 0.5), (4.0, 1.5)])
 def test_source_closed_form_is_the_principal_value_integral(K, x, y):
     # psi_1 = PV int_0^inf e^{-ky} cos(kx) / (k - K) dk, computed directly by quadrature.
-    f = lambda k: math.exp(-k * y) * math.cos(k * x)
+    def f(k):
+        return math.exp(-k * y) * math.cos(k * x)
+
     tol = dict(epsabs=1e-13, epsrel=1e-12)
     pv = quad(f, 0.0, 2.0 * K, weight="cauchy", wvar=K, limit=200, **tol)[0]
     pv += quad(lambda k: f(k) / (k - K), 2.0 * K, np.inf, limit=400, **tol)[0]
@@ -75,7 +78,10 @@ def test_free_surface_condition_and_laplace_by_finite_differences(mode, nu):
     assert np.max(np.abs(nu * phi[0] + dphi_dy)) < 1e-7 * max(1.0, np.max(np.abs(dphi_dy)))
     # Laplace at interior points
     px, py = np.array([0.3, 1.2, -2.0]), np.array([1.2, 0.6, 0.9])
-    p = lambda dx, dy: um.radiation_potential(mode, nu, px + dx, py + dy)
+
+    def p(dx, dy):
+        return um.radiation_potential(mode, nu, px + dx, py + dy)
+
     h = 1e-3  # 5-point stencil: truncation ~ h^2 |phi_xxxx| / 12, rounding ~ 1e-16 |phi| / h^2
     lap = (p(h, 0) + p(-h, 0) + p(0, h) + p(0, -h) - 4 * p(0, 0)) / h**2
     assert np.max(np.abs(lap)) < 1e-4 * np.max(np.abs(p(0, 0)))
@@ -91,8 +97,12 @@ def test_body_condition_is_met_and_improves_with_n_terms(mode, nu):
     h = 1e-4
     residual = []
     for n_terms in (10, 40):
-        ph = [um.radiation_potential(mode, nu, (1 + k * h) * np.sin(th), (1 + k * h) * np.cos(th),
-                                     n_terms=n_terms) for k in range(5)]
+        ph = [
+            um.radiation_potential(
+                mode, nu, (1 + k * h) * np.sin(th), (1 + k * h) * np.cos(th), n_terms=n_terms
+            )
+            for k in range(5)
+        ]
         d = (-25 * ph[0] + 48 * ph[1] - 36 * ph[2] + 16 * ph[3] - 3 * ph[4]) / (12 * h)
         residual.append(np.sqrt(np.trapezoid(np.abs(d - n) ** 2, th) / np.trapezoid(n**2, th)))
     assert residual[1] < 2e-3
@@ -225,10 +235,10 @@ def test_least_squares_collocation_agrees(mode, nu):
     n = np.cos(th) if mode == "heave" else np.sin(th)
     s = np.sqrt(wg)[:, None]
     c = np.linalg.lstsq(ders * s, n * s[:, 0], rcond=None)[0]
-    I = 2 * np.sum(wg * (vals @ c) * n)
+    integral = 2 * np.sum(wg * (vals @ c) * n)
     a, b = um.semicircle_coefficients(mode, nu)
-    assert -2 / np.pi * I.real == pytest.approx(a, abs=3e-6)
-    assert 2 / np.pi * I.imag == pytest.approx(b, abs=3e-6)
+    assert -2 / np.pi * integral.real == pytest.approx(a, abs=3e-6)
+    assert 2 / np.pi * integral.imag == pytest.approx(b, abs=3e-6)
 
 
 # ---------------------------------------------------------------- published curves
@@ -270,9 +280,13 @@ def test_shapes_and_errors():
     assert np.ndim(a1) == 0 and a1 == a[1, 0] and b1 == b[1, 0]
     assert um.wave_amplitude_ratio("sway", np.array([0.5, 1.0])).shape == (2,)
     assert np.ndim(um.wave_amplitude_ratio("sway", 0.5)) == 0
-    for bad in (dict(mode="roll", nu_R=1.0), dict(mode="heave", nu_R=0.0),
-                dict(mode="heave", nu_R=-1.0), dict(mode="heave", nu_R=np.nan),
-                dict(mode="sway", nu_R=1.0, n_terms=0)):
+    for bad in (
+        dict(mode="roll", nu_R=1.0),
+        dict(mode="heave", nu_R=0.0),
+        dict(mode="heave", nu_R=-1.0),
+        dict(mode="heave", nu_R=np.nan),
+        dict(mode="sway", nu_R=1.0, n_terms=0),
+    ):
         with pytest.raises(ValueError):
             um.semicircle_coefficients(**bad)
     with pytest.raises(ValueError):

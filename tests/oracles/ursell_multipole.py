@@ -63,8 +63,8 @@ is stationary, so its error is quadratic in the error of phi.  Ursell himself co
 squares) the stream function; both converge to the same values, but the Galerkin force converges
 faster: the flow has a weak r^2 log r singularity at the waterline, so the multipole
 coefficients decay only algebraically, and the forces here converge like n_terms^-4 (from
-n_terms = 40 to 320, a and b change by < 1e-7 absolute, < 3e-7 relative, for 0.05 <= nu <= 3).  Larger nu needs more terms (the multipoles
-must resolve a free-surface layer of thickness ~ 1/nu).
+n_terms = 40 to 320, a and b change by < 1e-7 absolute, < 3e-7 relative, for 0.05 <= nu <= 3).
+Larger nu needs more terms (the multipoles must resolve a free-surface layer of thickness ~ 1/nu).
 
 *Forces.*  The pressure is -rho i omega phi, so the force along the motion is
 F = i omega rho R^2 I U with I = int_{-pi/2}^{pi/2} phi-hat n dtheta (phi = U R phi-hat).
@@ -197,8 +197,8 @@ def semicircle_coefficients(mode, nu_R, *, n_terms: int = 40):
     nu >> 1 raise n_terms (heave needs few; sway about 2-4 nu for 1e-6).
     """
     out, shape = _map(lambda v: _solve(mode, v, n_terms)[1], nu_R)
-    I = np.array(out, dtype=complex).reshape(shape)
-    return (-2.0 / np.pi) * I.real, (2.0 / np.pi) * I.imag
+    integral = np.array(out, dtype=complex).reshape(shape)
+    return (-2.0 / np.pi) * integral.real, (2.0 / np.pi) * integral.imag
 
 
 def wave_amplitude_ratio(mode, nu_R, *, n_terms: int = 40):
@@ -207,6 +207,7 @@ def wave_amplitude_ratio(mode, nu_R, *, n_terms: int = 40):
     Same parameters as :func:`semicircle_coefficients`; from the wave source (heave) or wave
     dipole (sway) coefficient: pi nu |c_0| and pi nu^2 |c_0| respectively.
     """
+
     def one(v):
         c, _ = _solve(mode, v, n_terms)
         return np.pi * v * abs(c[0]) * (1.0 if mode == "heave" else v)

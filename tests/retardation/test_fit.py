@@ -16,11 +16,21 @@ import warnings
 
 import numpy as np
 import pytest
+import xarray as xr
 from scipy.linalg import block_diag
+from scipy.signal import StateSpace as SciSS
+from scipy.signal import lsim
 
-from seakeep.hydro import Hull, default_mass_properties, hydro_dataset, rao, solve
-from seakeep.retardation import (RadiationModel, StateSpace, asymptotics, convolve_memory, fit_radiation,
-                                 impulse_response, radiation_data)
+from seakeep.hydro import Hull, RadiationArrays, default_mass_properties, hydro_dataset, rao, solve
+from seakeep.retardation import (
+    RadiationModel,
+    StateSpace,
+    asymptotics,
+    convolve_memory,
+    fit_radiation,
+    impulse_response,
+    radiation_data,
+)
 from seakeep.retardation.model import r_squared
 
 
@@ -39,7 +49,7 @@ def _analytic(u):
     else:
         blocks, bs, cs = [], [], []
         for wk, zk, rk in ((1.8, 0.3, [[2.0, 0.6], [0.6, 1.0]]), (4.0, 0.4, [[1.0, -0.3], [-0.3, 1.5]])):
-            one = np.array([[0.0, 1.0], [-wk**2, -2 * zk * wk]])
+            one = np.array([[0.0, 1.0], [-(wk**2), -2 * zk * wk]])
             blocks.append(np.kron(np.eye(2), one))
             bs.append(np.kron(np.eye(2), np.array([[0.0], [1.0]])))
             cs.append(np.kron(np.array(rk), np.array([[0.0, 1.0]])))
@@ -52,7 +62,10 @@ def _analytic(u):
     cinf = np.array([[0.0, 2.0], [0.0, 1.5]]) if u else np.zeros((2, 2))
     am = ainf[None] - cinf[None] / w[:, None, None] ** 2 + k.imag / w[:, None, None]
     bm = binf[None] + k.real
-    ds = hydro_dataset(omega=w, added_mass=am, radiation_damping=bm, forward_speed=u, dofs=("Heave", "Pitch"))
+    ds = hydro_dataset(
+        RadiationArrays(omega=w, added_mass=am, radiation_damping=bm, dofs=("Heave", "Pitch")),
+        forward_speed=u,
+    )
     return dict(true=true, w=w, ainf=ainf, binf=binf, cinf=cinf, a=am, b=bm, ds=ds)
 
 
@@ -63,8 +76,12 @@ def test_analytic_round_trip(u):
     sysd = _analytic(u)
     model = fit_radiation(sysd["ds"])
     np.testing.assert_allclose(model.added_mass_inf, sysd["ainf"], rtol=5e-3)
-    np.testing.assert_allclose(model.damping_inf, sysd["binf"], atol=0.01 * np.abs(sysd["binf"]).max() + 1e-12)
-    np.testing.assert_allclose(model.stiffness_inf, sysd["cinf"], atol=0.01 * max(np.abs(sysd["cinf"]).max(), 1.0))
+    np.testing.assert_allclose(
+        model.damping_inf, sysd["binf"], atol=0.01 * np.abs(sysd["binf"]).max() + 1e-12
+    )
+    np.testing.assert_allclose(
+        model.stiffness_inf, sysd["cinf"], atol=0.01 * max(np.abs(sysd["cinf"]).max(), 1.0)
+    )
     t = np.linspace(0.0, 20.0, 401)
     r2 = r_squared(sysd["true"].impulse(t), model.memory.impulse(t))
     assert np.all(r2 >= 0.999), r2
@@ -99,8 +116,6 @@ def test_ogilvie_asymptotics_of_the_analytic_system():
 def test_state_space_memory_equals_the_direct_convolution():
     """For a velocity record, the memory state's output equals ∫K(t − τ)ẋ(τ)dτ computed directly
     with the model's own kernel — to 0.2 % of its largest value (the trapezoidal rule's error)."""
-    from scipy.signal import StateSpace as SciSS, lsim
-
     model = fit_radiation(_analytic(3.0)["ds"])
     dt, nt = 0.01, 3000
     t = np.arange(nt) * dt
@@ -120,8 +135,14 @@ def stf_default():
     hull = Hull.default()
     u = 0.57 * math.sqrt(9.81 * hull.length)
     w = np.geomspace(1.0, 30.0, 40)
-    ds = solve(hull, forward_speed=u, omega=w, wave_omega=np.linspace(2.5, 8.0, 23), wave_direction=[math.pi],
-               theory="stf")
+    ds = solve(
+        hull,
+        forward_speed=u,
+        omega=w,
+        wave_omega=np.linspace(2.5, 8.0, 23),
+        wave_direction=[math.pi],
+        theory="stf",
+    )
     return dict(hull=hull, u=u, w=w, ds=ds, model=fit_radiation(ds))
 
 
@@ -129,7 +150,7 @@ def test_default_vessel_stf_fit(stf_default):
     """All five DOFs: R² ≥ 0.99 on the diagonal (the default tol asks 0.999), ≥ 0.95 on the
     couplings (A and B), stable poles with margin; the symmetric/antisymmetric decoupling kept
     (zero entries stay zero)."""
-    m, ds = stf_default["model"], stf_default["ds"]
+    m = stf_default["model"]
     rep = m.report
     diag = np.eye(5, dtype=bool)
     for r2 in (rep.r2_added_mass, rep.r2_damping):
@@ -188,15 +209,16 @@ def test_2p5d_fit_gives_no_weight_below_the_validity_limit():
     a, b = m.frequency_response(w[~valid])
     assert np.all(np.einsum("wii->wi", b) >= -1e-9 * np.abs(d25["radiation_damping"].values).max())
     assert "constrained >= 0" in m.report.low_frequency
+
     # the memory's added mass there (A − A∞ + C∞/ω²; C∞/ω² is the speed's stiffness) stays bounded
-    mem = lambda aa, ww: np.einsum("wii->wi", aa - m.added_mass_inf + m.stiffness_inf / ww[:, None, None] ** 2)
+    def mem(aa, ww):
+        return np.einsum("wii->wi", aa - m.added_mass_inf + m.stiffness_inf / ww[:, None, None] ** 2)
+
     a_valid = np.abs(mem(d25["added_mass"].values[valid], w[valid])).max(axis=0)
     assert np.all(np.abs(mem(a, w[~valid])) <= 3 * a_valid)
 
 
 def test_model_round_trips_through_netcdf(tmp_path):
-    import xarray as xr
-
     m = fit_radiation(_analytic(3.0)["ds"])
     path = tmp_path / "radiation.nc"
     m.to_dataset().to_netcdf(path)
@@ -210,10 +232,16 @@ def test_model_round_trips_through_netcdf(tmp_path):
         RadiationModel.from_dataset(xr.Dataset())
 
 
-@pytest.mark.parametrize("case, match", [
-    ("nan", "NaN"), ("unsorted", "unsorted"), ("duplicate", "duplicate"), ("few", "at least 8"),
-    ("negative", "negative diagonal damping"),
-])
+@pytest.mark.parametrize(
+    "case, match",
+    [
+        ("nan", "NaN"),
+        ("unsorted", "unsorted"),
+        ("duplicate", "duplicate"),
+        ("few", "at least 8"),
+        ("negative", "negative diagonal damping"),
+    ],
+)
 def test_bad_input_is_refused(case, match):
     sysd = _analytic(0.0)
     w, a, b = sysd["w"].copy(), sysd["a"].copy(), sysd["b"].copy()
@@ -228,7 +256,9 @@ def test_bad_input_is_refused(case, match):
     elif case == "negative":
         b[10, 1, 1] = -abs(b[10, 1, 1]) - 1.0
     try:
-        ds = hydro_dataset(omega=w, added_mass=a, radiation_damping=b, forward_speed=0.0, dofs=("Heave", "Pitch"))
+        ds = hydro_dataset(
+            RadiationArrays(omega=w, added_mass=a, radiation_damping=b, dofs=("Heave", "Pitch"))
+        )
     except ValueError as err:  # the dataset builder may already refuse it
         assert match.split()[0].lower() in str(err).lower() or case in ("unsorted", "duplicate", "nan")
         return

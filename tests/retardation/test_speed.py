@@ -11,8 +11,7 @@ import numpy as np
 import pytest
 
 from seakeep.errors import InputError
-from seakeep.hydro import solve
-from seakeep.hydro.hull import Hull
+from seakeep.hydro import Hull, solve
 from seakeep.hydro.strip import speed_coupling
 from seakeep.retardation import stf_at_speed, strip_speed_model
 from seakeep.retardation.speed import FADE
@@ -37,7 +36,9 @@ def test_stf_at_speed_is_the_zero_speed_impedance_between_speed_operators(model_
     for got, want in ((a, ref["added_mass"].values), (b, ref["radiation_damping"].values)):
         assert np.abs(got - want).max() <= 1e-12 * np.abs(want).max()
     # the transom matters: without its term the heave-pitch damping is off by much more
-    assert np.abs(b[:, 1, 3] - ref["radiation_damping"].values[:, 1, 3]).max() < 1e-9 * np.abs(b[:, 1, 3]).max()
+    assert (
+        np.abs(b[:, 1, 3] - ref["radiation_damping"].values[:, 1, 3]).max() < 1e-9 * np.abs(b[:, 1, 3]).max()
+    )
 
 
 def test_speed_model_is_stf_above_the_fade_and_statically_the_infinite_frequency_one(model_hull):
@@ -52,7 +53,7 @@ def test_speed_model_is_stf_above_the_fade_and_statically_the_infinite_frequency
     a_ref, b_ref = stf_at_speed(hp, forward_speed=u)
     a_m, b_m = model.frequency_response(w)
     ww = w[:, None, None]
-    z_ref, z_m = -ww**2 * a_ref + 1j * ww * b_ref, -ww**2 * a_m + 1j * ww * b_m
+    z_ref, z_m = -(ww**2) * a_ref + 1j * ww * b_ref, -(ww**2) * a_m + 1j * ww * b_m
     err = np.abs(z_m - z_ref) / np.abs(z_ref)
     above = w >= 2 * w[0]
     assert np.all(err[above] <= 0.25 * (w[0] / w[above])[:, None, None]), err[above].max(axis=(1, 2))
@@ -62,8 +63,11 @@ def test_speed_model_is_stf_above_the_fade_and_statically_the_infinite_frequency
     assert np.abs(static_memory).max() < 1e-9 * np.abs(model.stiffness_inf).max()
     lm, qm = speed_coupling(("Heave", "Pitch"))
     ends = model.damping_inf / u - (model.added_mass_inf @ lm + qm @ model.added_mass_inf)  # 𝓔∞
-    np.testing.assert_allclose(model.stiffness_inf, u * u * (qm @ model.added_mass_inf + ends) @ lm,
-                               atol=1e-9 * np.abs(model.stiffness_inf).max())
+    np.testing.assert_allclose(
+        model.stiffness_inf,
+        u * u * (qm @ model.added_mass_inf + ends) @ lm,
+        atol=1e-9 * np.abs(model.stiffness_inf).max(),
+    )
     assert ends[0, 0] > 0  # the transom's heave added mass at infinite frequency
     assert np.linalg.eigvals(mem.A).real.max() < 0
     assert 0 < FADE < 1

@@ -31,7 +31,10 @@ def test_dof_names_and_order():
 @pytest.mark.parametrize(
     "rot, transform",
     [
-        (np.diag([-1.0, -1.0, 1.0]), cv.PAPER_TO_VESSEL),  # half a turn about z: x aft, y stbd -> x fwd, y port
+        (
+            np.diag([-1.0, -1.0, 1.0]),
+            cv.PAPER_TO_VESSEL,
+        ),  # half a turn about z: x aft, y stbd -> x fwd, y port
         (np.diag([1.0, -1.0, -1.0]), cv.VESSEL_TO_NED),  # half a turn about x: z up -> z down
     ],
 )

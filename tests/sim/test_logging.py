@@ -15,7 +15,14 @@ from seakeep.errors import LogFileError, SeakeepWarning
 from seakeep.sim import McapRecorder, Sea, default_vessel, read_log, simulate
 
 U = 0.57 * math.sqrt(9.81 * 40.0)
-SAMPLED = ("/motions", "/waves", "/actuators", "/controller", "/comfort", "/vessel/pose")  # a message per sample each
+SAMPLED = (
+    "/motions",
+    "/waves",
+    "/actuators",
+    "/controller",
+    "/comfort",
+    "/vessel/pose",
+)  # a message per sample each
 
 
 @pytest.fixture(scope="module")
@@ -23,8 +30,15 @@ def logged(tmp_path_factory):
     path = tmp_path_factory.mktemp("log") / "run.mcap"
     v = default_vessel(forward_speed=U)
     tabs = [np.radians([4.0, 6.0])]
-    run = simulate(v, Sea.jonswap(hs=2.0, tp=10.0), duration=30.0, dt=0.05, seed=7,
-                   controller=lambda state: tabs, recorders=[McapRecorder(path, chunk_size=16384)])
+    run = simulate(
+        v,
+        Sea.jonswap(hs=2.0, tp=10.0),
+        duration=30.0,
+        dt=0.05,
+        seed=7,
+        controller=lambda state: tabs,
+        recorders=[McapRecorder(path, chunk_size=16384)],
+    )
     return run, path
 
 
@@ -99,13 +113,17 @@ def test_rerun_mcap_check_accepts_the_file_and_rejects_a_cut_one(logged, tmp_pat
     env = {**os.environ, "CI": "true"}
     exe = shutil.which("rerun")
     assert exe, "the rerun CLI ships with rerun-sdk"
-    ok = subprocess.run([exe, "mcap", "check", str(path)], capture_output=True, text=True, env=env, timeout=120)
+    ok = subprocess.run(
+        [exe, "mcap", "check", str(path)], capture_output=True, text=True, env=env, timeout=120
+    )
     assert ok.returncode == 0, ok.stderr
     for topic in SAMPLED:
         assert any(line.split()[:1] == ["ok"] and topic in line for line in ok.stdout.splitlines()), ok.stdout
     cut = tmp_path / "cut.mcap"
     cut.write_bytes(path.read_bytes()[:-100])
-    bad = subprocess.run([exe, "mcap", "check", str(cut)], capture_output=True, text=True, env=env, timeout=120)
+    bad = subprocess.run(
+        [exe, "mcap", "check", str(cut)], capture_output=True, text=True, env=env, timeout=120
+    )
     assert bad.returncode != 0
 
 
@@ -127,9 +145,15 @@ def test_foxgloves_reader_reads_the_file(logged):
     run, path = logged
     js = Path(__file__).parent / "js"
     if not (js / "node_modules" / "@mcap" / "core").exists():
-        subprocess.run([shutil.which("npm") or "npm", "ci", "--prefix", str(js), "--no-audit", "--no-fund"],
-                       check=True, capture_output=True, timeout=300)
-    out = subprocess.run(["node", str(js / "check_mcap.mjs"), str(path)], capture_output=True, text=True, timeout=120)
+        subprocess.run(
+            [shutil.which("npm") or "npm", "ci", "--prefix", str(js), "--no-audit", "--no-fund"],
+            check=True,
+            capture_output=True,
+            timeout=300,
+        )
+    out = subprocess.run(
+        ["node", str(js / "check_mcap.mjs"), str(path)], capture_output=True, text=True, timeout=120
+    )
     assert out.returncode == 0, out.stdout + out.stderr
     rep = json.loads(out.stdout)
     n = run.sizes["time"]
@@ -147,7 +171,8 @@ import math, sys, numpy as np
 from seakeep.sim import McapRecorder, Sea, default_vessel, simulate
 v = default_vessel(forward_speed=0.57 * math.sqrt(9.81 * 40.0))
 print("start", flush=True)
-simulate(v, Sea.jonswap(hs=2.0, tp=10.0), duration=3600.0, dt=0.05, seed=7, controller=lambda s: [np.radians([4.0, 6.0])],
+simulate(v, Sea.jonswap(hs=2.0, tp=10.0), duration=3600.0, dt=0.05, seed=7,
+         controller=lambda s: [np.radians([4.0, 6.0])],
          recorders=[McapRecorder(sys.argv[1], chunk_size=16384)])
 """
 
@@ -163,8 +188,9 @@ def test_a_killed_run_keeps_its_complete_chunks(logged, tmp_path):
 
     run, _ = logged  # the same vessel, sea, seed and controller: its first 30 s are the reference
     path = tmp_path / "killed.mcap"
-    proc = subprocess.Popen([sys.executable, "-c", _KILLED, str(path)], stdout=subprocess.PIPE, text=True,
-                            env=dict(os.environ))
+    proc = subprocess.Popen(
+        [sys.executable, "-c", _KILLED, str(path)], stdout=subprocess.PIPE, text=True, env=dict(os.environ)
+    )
     try:
         assert proc.stdout.readline().strip() == "start"
         deadline = time.monotonic() + 120
@@ -202,9 +228,15 @@ def recorded(tmp_path_factory):
     os.environ.setdefault("CI", "true")
     folder = tmp_path_factory.mktemp("both")
     v = default_vessel(forward_speed=U)
-    run = simulate(v, Sea.jonswap(hs=2.0, tp=10.0), duration=30.0, dt=0.05, seed=7,
-                   controller=lambda state: [np.radians([4.0, 6.0])],
-                   recorders=[RerunRecorder(folder / "run.rrd"), McapRecorder(folder / "run.mcap")])
+    run = simulate(
+        v,
+        Sea.jonswap(hs=2.0, tp=10.0),
+        duration=30.0,
+        dt=0.05,
+        seed=7,
+        controller=lambda state: [np.radians([4.0, 6.0])],
+        recorders=[RerunRecorder(folder / "run.rrd"), McapRecorder(folder / "run.mcap")],
+    )
     return run, folder
 
 
@@ -219,15 +251,24 @@ def test_rrd_holds_every_sample_of_every_channel(recorded):
     run, folder = recorded
     n = run.sizes["time"]
     rows = _rrd_rows(folder / "run.rrd", "Scalars:scalars")
-    want = [f"/motions/{g}/{d}" for g in ("position", "velocity", "acceleration", "force") for d in run["dof"].values]
+    want = [
+        f"/motions/{g}/{d}"
+        for g in ("position", "velocity", "acceleration", "force")
+        for d in run["dof"].values
+    ]
     want += ["/waves/elevation"] + [f"/actuators/deflection/{a}" for a in run["actuator_input"].values]
     want += [f"/controller/command/{a}" for a in run["actuator_input"].values]
     want += [f"/comfort/vertical_acceleration/{p}" for p in run["point"].values]
     assert dict(rows) == {e: n for e in want}
     assert _rrd_rows(folder / "run.rrd", "Transform3D:translation") == {"/world/vessel": n}
     assert _rrd_rows(folder / "run.rrd", "Mesh3D:vertex_positions") == {"/world/waves": 4 * 30 + 1}
-    out = subprocess.run([shutil.which("rerun"), "rrd", "verify", str(folder / "run.rrd")], capture_output=True,
-                         text=True, env={**os.environ, "CI": "true"}, timeout=120)
+    out = subprocess.run(
+        [shutil.which("rerun"), "rrd", "verify", str(folder / "run.rrd")],
+        capture_output=True,
+        text=True,
+        env={**os.environ, "CI": "true"},
+        timeout=120,
+    )
     assert out.returncode == 0, out.stderr
 
 
@@ -238,8 +279,11 @@ def test_rrd_values_are_the_runs(recorded):
 
     run, folder = recorded
     store = RrdReader(str(folder / "run.rrd")).store().stream()
-    heave = [c for c in store.filter(components="Scalars:scalars", is_static=False)
-             if c.entity_path == "/motions/position/Heave"]
+    heave = [
+        c
+        for c in store.filter(components="Scalars:scalars", is_static=False)
+        if c.entity_path == "/motions/position/Heave"
+    ]
     got = np.concatenate([np.asarray(c.to_record_batch().column("Scalars:scalars").flatten()) for c in heave])
     np.testing.assert_array_equal(got, run["position"].sel(dof="Heave").values)
 
@@ -253,26 +297,42 @@ def test_a_run_through_the_step_api_logs_as_simulate_does(logged, tmp_path):
     run, _ = logged
     v = default_vessel(forward_speed=U)
     sea = Sea.jonswap(hs=2.0, tp=10.0)
-    from seakeep.sim.simulate import _realize
+    from seakeep.sim.waves import realize
 
-    rz = _realize(v, sea, rng=None, seed=7, n_components=200)
+    rz = realize(v, sea, rng=None, seed=7, n_components=200)
     sim = Simulator(v, rz, 0.05)
     tabs = [np.radians([4.0, 6.0])]
-    with StepLog(sim, [McapRecorder(tmp_path / "steps.mcap")], sea=sea, seed=7, n_components=200,
-                 reward_terms=("reward", "heave")) as log:
+    with StepLog(
+        sim,
+        [McapRecorder(tmp_path / "steps.mcap")],
+        sea=sea,
+        seed=7,
+        n_components=200,
+        reward_terms=("reward", "heave"),
+    ) as log:
         st = sim.state
         for k in range(run.sizes["time"]):
             last = k == run.sizes["time"] - 1
-            log.add(st, None if last else tabs, reward=(-st["position"][0] ** 2, st["position"][0]))
+            log.add(st, None if last else tabs, reward=(-(st["position"][0] ** 2), st["position"][0]))
             if not last:
                 st = sim.step(tabs)
     back = read_log(tmp_path / "steps.mcap")
-    for name in ("position", "velocity", "acceleration", "force", "wave_elevation", "actuator",
-                 "vertical_acceleration", "msi", "msdv"):
+    for name in (
+        "position",
+        "velocity",
+        "acceleration",
+        "force",
+        "wave_elevation",
+        "actuator",
+        "vertical_acceleration",
+        "msi",
+        "msdv",
+    ):
         np.testing.assert_allclose(back[name].values, run[name].values, rtol=0, atol=1e-12, err_msg=name)
     np.testing.assert_array_equal(back["command"].values[:-1], run["command"].values[:-1])
-    np.testing.assert_allclose(back["reward"].sel(reward_term="heave").values, run["position"].values[:, 0],
-                               rtol=0, atol=1e-12)  # the reward channel: the /reward topic
+    np.testing.assert_allclose(
+        back["reward"].sel(reward_term="heave").values, run["position"].values[:, 0], rtol=0, atol=1e-12
+    )  # the reward channel: the /reward topic
     assert list(back["reward_term"].values) == ["reward", "heave"]
 
 
@@ -296,16 +356,30 @@ def test_a_run_stopped_by_an_exception_leaves_finished_files(tmp_path):
         return [np.radians([5.0, 5.0])]
 
     with pytest.raises(RuntimeError, match="controller failed"):
-        simulate(v, Sea.jonswap(hs=2.0, tp=10.0), duration=30.0, dt=0.05, seed=3, controller=controller,
-                 recorders=[McapRecorder(tmp_path / "stop.mcap"), RerunRecorder(tmp_path / "stop.rrd")])
+        simulate(
+            v,
+            Sea.jonswap(hs=2.0, tp=10.0),
+            duration=30.0,
+            dt=0.05,
+            seed=3,
+            controller=controller,
+            recorders=[McapRecorder(tmp_path / "stop.mcap"), RerunRecorder(tmp_path / "stop.rrd")],
+        )
     with open(tmp_path / "stop.mcap", "rb") as f:
         assert make_reader(f).get_summary() is not None
     with pytest.warns(SeakeepWarning, match="incomplete"):
         back = read_log(tmp_path / "stop.mcap")
-    assert back.sizes["time"] == 241  # every sample reached, 0 … 12 s (the state at 12 s is logged, then the raise)
+    assert (
+        back.sizes["time"] == 241
+    )  # every sample reached, 0 … 12 s (the state at 12 s is logged, then the raise)
     assert back["time"].values[-1] == pytest.approx(12.0)
-    out = subprocess.run([shutil.which("rerun"), "rrd", "verify", str(tmp_path / "stop.rrd")], capture_output=True,
-                         text=True, env={**os.environ, "CI": "true"}, timeout=120)
+    out = subprocess.run(
+        [shutil.which("rerun"), "rrd", "verify", str(tmp_path / "stop.rrd")],
+        capture_output=True,
+        text=True,
+        env={**os.environ, "CI": "true"},
+        timeout=120,
+    )
     assert out.returncode == 0, out.stderr
 
 

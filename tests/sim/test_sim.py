@@ -72,9 +72,13 @@ def test_same_seed_same_record_different_seed_different():
 def test_surface_is_the_elevation_on_a_grid():
     """WaveRealization.surface (one matrix product, for drawing) equals elevation point by point,
     in an oblique spread sea with signed encounter frequencies."""
-    rz = Sea.jonswap(hs=2.0, tp=8.0, direction=2.5, spreading=4.0).realize(forward_speed=U, seed=2, n_components=150)
+    rz = Sea.jonswap(hs=2.0, tp=8.0, direction=2.5, spreading=4.0).realize(
+        forward_speed=U, seed=2, n_components=150
+    )
     t, x, y = np.linspace(0, 60, 9), np.linspace(-30, 30, 7), np.linspace(-15, 15, 7)
-    np.testing.assert_allclose(rz.surface(t, x, y), rz.elevation(t[:, None], x[None], y[None]), rtol=0, atol=1e-12)
+    np.testing.assert_allclose(
+        rz.surface(t, x, y), rz.elevation(t[:, None], x[None], y[None]), rtol=0, atol=1e-12
+    )
 
 
 def test_elevation_reproduces_the_input_spectrum():
@@ -148,7 +152,7 @@ def test_irregular_variance_matches_the_spectral_integral(vessels):
     lo, hi = sea.frequency_range()
     rz = sea.realize(forward_speed=U, seed=3, n_components=200, omega_range=(max(lo, wg[0]), min(hi, wg[-1])))
     ds = simulate(v, None, realization=rz, duration=3600.0, dt=0.05)
-    x = ds["position"].values[int(120 / 0.05):]
+    x = ds["position"].values[int(120 / 0.05) :]
     h_j = v.rao(rz.omega, [math.pi]).values[:, 0]
     disc = 0.5 * np.sum(np.abs(h_j) ** 2 * rz.amplitude[:, None] ** 2, axis=0)
     wq = np.linspace(max(lo, wg[0]), min(hi, wg[-1]), 400)
@@ -199,8 +203,12 @@ def test_free_decay_with_memory_follows_the_roots_of_the_frequency_domain_equati
 
     def det(s):
         k = v.radiation.memory.transfer(np.array([s]))[0]
-        z = s * s * (v.mass_matrix + v.radiation.added_mass_inf) + s * (v.radiation.damping_inf + k) + \
-            v.stiffness + v.radiation.stiffness_inf
+        z = (
+            s * s * (v.mass_matrix + v.radiation.added_mass_inf)
+            + s * (v.radiation.damping_inf + k)
+            + v.stiffness
+            + v.radiation.stiffness_inf
+        )
         return abs(np.linalg.det(z)) / abs(np.linalg.det(v.stiffness))
 
     mem_poles = np.linalg.eigvals(v.radiation.memory.A)
@@ -241,7 +249,7 @@ def test_following_seas_with_negative_encounter_frequencies():
     rz = sea.realize(forward_speed=U, seed=8, n_components=150, omega_range=(max(lo, wg[0]), min(hi, wg[-1])))
     assert (rz.encounter_omega < 0).any() and (rz.encounter_omega > 0).any()
     ds = simulate(v, None, realization=rz, duration=4 * 3600.0, dt=0.2)
-    x = ds["position"].values[int(300 / 0.2):]
+    x = ds["position"].values[int(300 / 0.2) :]
     h_j = v.rao(rz.omega, [0.0]).values[:, 0]
     disc = 0.5 * np.sum(np.abs(h_j) ** 2 * rz.amplitude[:, None] ** 2, axis=0)
     np.testing.assert_allclose(x.var(axis=0), disc, rtol=0.03)
@@ -263,7 +271,17 @@ def test_trim_tabs_step_limits_and_static_response(vessels):
         assert np.all(np.abs(d - prev) <= tabs.rate_limit * dt * (1 + 1e-12))
         prev = d
     np.testing.assert_allclose(prev, np.radians(10.0), rtol=1e-6)  # the lag's tail, e^(-25)
-    lift = 2 * 0.046 * (tabs.chord / tabs.beam) * (tabs.span / tabs.beam) * 10.0 * 0.5 * 1025.0 * U**2 * tabs.beam**2
+    lift = (
+        2
+        * 0.046
+        * (tabs.chord / tabs.beam)
+        * (tabs.span / tabs.beam)
+        * 10.0
+        * 0.5
+        * 1025.0
+        * U**2
+        * tabs.beam**2
+    )
     f = st["force"]
     heave, pitch = v.dofs.index("Heave"), v.dofs.index("Pitch")
     assert f[heave] == pytest.approx(lift, rel=1e-9)
@@ -292,13 +310,19 @@ def test_batched_runs_equal_single_runs(vessels):
     lo, hi = sea.frequency_range()
     many = simulate_many(v, sea, seeds=[1, 2, 3], duration=60.0, dt=0.05, n_components=80, batch=2)
     with ThreadPoolExecutor(2) as ex:
-        again = simulate_many(v, sea, seeds=[1, 2, 3], duration=60.0, dt=0.05, n_components=80, batch=1, executor=ex)
+        again = simulate_many(
+            v, sea, seeds=[1, 2, 3], duration=60.0, dt=0.05, n_components=80, batch=1, executor=ex
+        )
     np.testing.assert_allclose(again["position"].values, many["position"].values, rtol=0, atol=1e-14)
     for r, seed in enumerate([1, 2, 3]):
-        rz = sea.realize(forward_speed=U, seed=seed, n_components=80, omega_range=(max(lo, wq[0]), min(hi, wq[-1])))
+        rz = sea.realize(
+            forward_speed=U, seed=seed, n_components=80, omega_range=(max(lo, wq[0]), min(hi, wq[-1]))
+        )
         one = simulate(v, None, realization=rz, duration=60.0, dt=0.05)
         scale = np.abs(one["position"].values).max(axis=0)
-        np.testing.assert_allclose(many["position"].values[r], one["position"].values, atol=1e-12 * scale.max())
+        np.testing.assert_allclose(
+            many["position"].values[r], one["position"].values, atol=1e-12 * scale.max()
+        )
         np.testing.assert_allclose(many["wave_elevation"].values[r], one["wave_elevation"].values, atol=1e-12)
 
 
@@ -313,10 +337,22 @@ def test_runs_on_a_local_dask_cluster_equal_the_runs_here(vessels):
     v = vessels["2.5d-linear"]
     sea = Sea.jonswap(hs=2.0, tp=10.0)
     here = simulate_many(v, sea, seeds=[4, 5, 6, 7], duration=30.0, dt=0.05, n_components=60, batch=2)
-    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cl, \
-            distributed.Client(cl) as client:
-        there = simulate_many(v, sea, seeds=[4, 5, 6, 7], duration=30.0, dt=0.05, n_components=60, batch=2,
-                              executor=client.get_executor())
+    with (
+        distributed.LocalCluster(
+            n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None
+        ) as cl,
+        distributed.Client(cl) as client,
+    ):
+        there = simulate_many(
+            v,
+            sea,
+            seeds=[4, 5, 6, 7],
+            duration=30.0,
+            dt=0.05,
+            n_components=60,
+            batch=2,
+            executor=client.get_executor(),
+        )
     np.testing.assert_allclose(there["position"].values, here["position"].values, rtol=0, atol=1e-14)
     np.testing.assert_array_equal(there["seed"].values, [4, 5, 6, 7])
     assert np.abs(here["position"].values).max() > 0.01
@@ -324,13 +360,13 @@ def test_runs_on_a_local_dask_cluster_equal_the_runs_here(vessels):
 
 def test_motion_sickness_measures():
     """MSI: at ω = 1 rad/s a mean absolute acceleration of 10^−0.819 g gives 50 % (the
-    formula's centre), and doubling or halving it gives 100 Φ(±log10 2 / 0.4); Wf peaks near 0.16 Hz with gain ~1
-    and cuts 1 Hz by 40×; the MSDV of a sinusoid is |Wf| A √(T/2)."""
+    formula's centre), and doubling or halving it gives 100 Φ(±log10 2 / 0.4); Wf peaks near 0.16 Hz with
+    gain ~1 and cuts 1 Hz by 40×; the MSDV of a sinusoid is |Wf| A √(T/2)."""
     from seakeep.sim.comfort import msdv, msi, wf_response
 
     dt = 0.05
     t = np.arange(0, 7200, dt)
-    amp = 10 ** -0.819 * 9.81 * math.pi / 2  # mean |A sin| = 2A/π
+    amp = 10**-0.819 * 9.81 * math.pi / 2  # mean |A sin| = 2A/π
     assert msi(amp * np.sin(1.0 * t), dt) == pytest.approx(50.0, abs=0.5)
     from scipy.special import ndtr
 
@@ -350,8 +386,11 @@ def test_spread_seas_use_the_heading_grid_and_finite_depth_is_refused():
     of headings through π once its angles are taken onto the grid's turn; a direction outside
     the grid is refused with the grid named; a finite-depth sea is refused (the hydro data are
     deep-water)."""
-    v = default_vessel(forward_speed=U, theory="2.5d-linear",
-                       headings=(0.5 * math.pi, 0.75 * math.pi, math.pi, 1.25 * math.pi, 1.5 * math.pi))
+    v = default_vessel(
+        forward_speed=U,
+        theory="2.5d-linear",
+        headings=(0.5 * math.pi, 0.75 * math.pi, math.pi, 1.25 * math.pi, 1.5 * math.pi),
+    )
     x = v.excitation(np.full(3, 0.8), np.array([math.pi - 0.2, -math.pi + 0.2, 3 * math.pi]))
     np.testing.assert_allclose(x[1], v.excitation([0.8], [math.pi + 0.2])[0], rtol=1e-12)
     np.testing.assert_allclose(x[2], v.excitation([0.8], [math.pi])[0], rtol=1e-12)
@@ -384,7 +423,9 @@ def test_course_keeping_adds_its_springs_and_steadies_the_lateral_motions():
     dc[dofs.index("Sway"), dofs.index("Sway")] = dc[dofs.index("Yaw"), dofs.index("Yaw")] = 0.0
     assert np.all(dc == 0)
     assert free.max_growth_rate() > 0 > kept.max_growth_rate()
-    run = simulate(kept, Sea.jonswap(hs=1.5, tp=10.0, direction=0.75 * math.pi), duration=300.0, dt=0.05, seed=4)
+    run = simulate(
+        kept, Sea.jonswap(hs=1.5, tp=10.0, direction=0.75 * math.pi), duration=300.0, dt=0.05, seed=4
+    )
     assert np.all(np.abs(run["position"].values) < 10.0)
 
 
@@ -395,18 +436,29 @@ def test_common_frequencies_share_the_components_and_keep_each_run_exact(vessels
 
     v = vessels["2.5d-linear"]
     sea = Sea.jonswap(hs=2.0, tp=10.0)
-    many = simulate_many(v, sea, seeds=[5, 6], duration=30.0, dt=0.05, n_components=60, common_frequencies=True)
+    many = simulate_many(
+        v, sea, seeds=[5, 6], duration=30.0, dt=0.05, n_components=60, common_frequencies=True
+    )
     a, b = many["wave_elevation"].values
     assert np.abs(a - b).max() > 0.1
     wq = v.hydro["wave_omega"].values
     lo, hi = sea.frequency_range()
-    base = sea.realize(forward_speed=U, seed=5, n_components=60, omega_range=(max(lo, wq[0]), min(hi, wq[-1])))
+    base = sea.realize(
+        forward_speed=U, seed=5, n_components=60, omega_range=(max(lo, wq[0]), min(hi, wq[-1]))
+    )
     ph = np.random.default_rng(6).uniform(0.0, 2 * math.pi, size=60)
-    rz = WaveRealization(omega=base.omega, direction=base.direction, amplitude=base.amplitude, phase=ph,
-                         wavenumber=base.wavenumber, forward_speed=U)
+    rz = WaveRealization(
+        omega=base.omega,
+        direction=base.direction,
+        amplitude=base.amplitude,
+        phase=ph,
+        wavenumber=base.wavenumber,
+        forward_speed=U,
+    )
     one = simulate(v, None, realization=rz, duration=30.0, dt=0.05)
-    np.testing.assert_allclose(many["position"].values[1], one["position"].values,
-                               atol=1e-12 * np.abs(one["position"].values).max())
+    np.testing.assert_allclose(
+        many["position"].values[1], one["position"].values, atol=1e-12 * np.abs(one["position"].values).max()
+    )
 
 
 def test_online_wf_filter_and_running_msi_match_the_offline_measures():
@@ -420,7 +472,7 @@ def test_online_wf_filter_and_running_msi_match_the_offline_measures():
     for f in (0.1, 0.16, 0.3, 0.5):
         w = WfFilter(dt, 2)
         y = np.array([w.step(np.full(2, x)) for x in np.sin(2 * math.pi * f * t)])
-        assert np.abs(y[t.size // 2:, 1]).max() == pytest.approx(abs(wf_response(f)), rel=0.01)
+        assert np.abs(y[t.size // 2 :, 1]).max() == pytest.approx(abs(wf_response(f)), rel=0.01)
     rng = np.random.default_rng(1)
     t = np.arange(0, 600, dt)
     a = 0.3 * sum(rng.uniform(0.2, 1) * np.sin(w * t + rng.uniform(0, 6)) for w in rng.uniform(0.5, 2.0, 30))

@@ -23,20 +23,19 @@ A section of zero thickness (a plate on the centreplane) is a double layer inste
 :class:`ThinSection`, which also carries the trailing vortex sheet.
 
 The matrix depends on the geometry only: one LU factorisation serves every mode and frequency
-(multiple right-hand sides), as the marching of :mod:`seakeep.hydro.march` needs.
+(multiple right-hand sides), as the marching of :mod:`seakeep.hydro.twofive.radiation` needs.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import math
+from dataclasses import dataclass
 
 import numpy as np
 import scipy.linalg as sla
 
 from seakeep.errors import InputError
-from seakeep.hydro.panels import angle_gradient, ln_integral
+from seakeep.hydro.section2d.panels import angle_gradient, ln_integral
 
 __all__ = ["CrossSection", "ThinSection", "far_field_flux_integral"]
 
@@ -67,7 +66,7 @@ def far_field_flux_integral(a, c, b, p):
     return exact + rest
 
 
-def _ln_panel(px, pz, ax, az, bx, bz):
+def ln_panel(px, pz, ax, az, bx, bz):
     """∫ ln r ds and ∫ ∂ln r/∂N_ξ ds over panels A→B (N_ξ right of A→B): ∂ln r/∂N_ξ =
     −(x − ξ)·N/r², whose integral is minus the signed subtended angle."""
     val, _, _, theta = ln_integral(px, pz, ax, az, bx, bz)
@@ -136,9 +135,9 @@ class CrossSection:
         if np.any(ln <= 0):
             raise InputError("cross-section panels of zero length; check the body and free-surface nodes.")
         px, pz = my[:, None], mz[:, None]
-        s1, d1 = _ln_panel(px, pz, ay[None], az[None], ey[None], ez[None])
+        s1, d1 = ln_panel(px, pz, ay[None], az[None], ey[None], ez[None])
         # mirror panels y -> -y run from (-e) to (-a) so their normals stay into the fluid
-        s2, d2 = _ln_panel(px, pz, -ey[None], ez[None], -ay[None], az[None])
+        s2, d2 = ln_panel(px, pz, -ey[None], ez[None], -ay[None], az[None])
         s = s1 + sign * s2
         d = d1 + sign * d2
         idx = np.arange(m)
@@ -159,14 +158,25 @@ class CrossSection:
         nyv = (ez - az) / ln
         nzv = -(ey - ay) / ln
         return cls(
-            body_y=my[:nb], body_z=mz[:nb], body_length=ln[:nb], normal_y=nyv[:nb], normal_z=nzv[:nb],
-            fs_y=my[nb:], fs_length=ln[nb:], b=b, sign=sign, _lu=lu,
-            _s_known_body=s[:, :nb], _d_known_fs=d[:, nb:] + np.pi * np.eye(m)[:, nb:],
-            fs_z=None if fs_nodes_z is None else mz[nb:], fs_normal_y=nyv[nb:], fs_normal_z=nzv[nb:],
+            body_y=my[:nb],
+            body_z=mz[:nb],
+            body_length=ln[:nb],
+            normal_y=nyv[:nb],
+            normal_z=nzv[:nb],
+            fs_y=my[nb:],
+            fs_length=ln[nb:],
+            b=b,
+            sign=sign,
+            _lu=lu,
+            _s_known_body=s[:, :nb],
+            _d_known_fs=d[:, nb:] + np.pi * np.eye(m)[:, nb:],
+            fs_z=None if fs_nodes_z is None else mz[nb:],
+            fs_normal_y=nyv[nb:],
+            fs_normal_z=nzv[nb:],
             _panels=(ay, az, ey, ez),
         )
 
-    def solve(self, body_flux, fs_potential, extra=None, *, dipole=False):
+    def solve(self, body_flux, fs_potential, extra=None):
         """Body potential and free-surface ∂φ/∂n for given body flux ∂φ/∂N and surface potential.
 
         Parameters
@@ -178,24 +188,25 @@ class CrossSection:
         extra
             Optional (Nb + Nf, K) known terms added to the identity's right-hand side at the
             collocation points (the control-surface integral of eq. 2.18).
-        dipole
-            Also return the far-field dipole strength A (K,).
 
         Returns
         -------
         body_potential, fs_dphidn : numpy.ndarray
             (Nb, K) φ on the body and (Nf, K) ∂φ/∂n on the free surface along its upward normal
-            (out of the fluid: ∂φ/∂z where the surface is z = 0); with ``dipole``, A as well.
+            (out of the fluid: ∂φ/∂z where the surface is z = 0).
         """
+        body, dphidn, _ = self.solve_with_dipole(body_flux, fs_potential, extra)
+        return body, dphidn
+
+    def solve_with_dipole(self, body_flux, fs_potential, extra=None):
+        """:meth:`solve`, and the far-field dipole strength A (K,) of the solution as a third value."""
         nb = self.body_y.size
         rhs = self._s_known_body @ body_flux - self._d_known_fs @ fs_potential
         if extra is not None:
             rhs = rhs + extra
         rhs = np.concatenate([rhs, np.zeros((1,) + rhs.shape[1:], dtype=rhs.dtype)], axis=0)
         x = sla.lu_solve(self._lu, rhs)
-        if dipole:
-            return x[:nb], -x[nb:-1], x[-1]
-        return x[:nb], -x[nb:-1]
+        return x[:nb], -x[nb:-1], x[-1]
 
     def influence(self, py, pz):
         """Panel integrals at field points (F,) in the fluid: S = ∫ln r ds and D = ∫∂ln r/∂N ds
@@ -232,8 +243,10 @@ class CrossSection:
 
         e = far(yy, zz)
         h = 1e-6 * max(self.b, 1e-9)
-        de = np.stack([(far(yy + h, zz) - far(yy - h, zz)) / (2 * h), (far(yy, zz + h) - far(yy, zz - h)) / (2 * h)],
-                      axis=-1)
+        de = np.stack(
+            [(far(yy + h, zz) - far(yy - h, zz)) / (2 * h), (far(yy, zz + h) - far(yy, zz - h)) / (2 * h)],
+            axis=-1,
+        )
         return s, d, e, ds, dd, de
 
 
@@ -257,7 +270,7 @@ class ThinSection:
         2π ∂φ/∂y = −Σ φ_j ∂D_j/∂y + Σ q_j ∂S_j/∂y − A ∂E/∂y − (known surface and sheet terms),
 
     where a constant-strength dipole panel's velocity is that of two point vortices at its ends
-    (:func:`seakeep.hydro.panels.angle_gradient`), finite at its own midpoint; the free-surface
+    (:func:`seakeep.hydro.section2d.panels.angle_gradient`), finite at its own midpoint; the free-surface
     equations and the far-field closure are those of :class:`CrossSection`. The keel edge's
     inverse-square-root singularity is resolved by cosine spacing of the nodes.
     """
@@ -288,7 +301,9 @@ class ThinSection:
         draft = float(draft)
         n_panels = int(n_panels)
         if not (math.isfinite(draft) and draft > 0) or n_panels < 2:
-            raise InputError(f"a thin section needs draft > 0 and n_panels >= 2; got {draft!r}, {n_panels!r}.")
+            raise InputError(
+                f"a thin section needs draft > 0 and n_panels >= 2; got {draft!r}, {n_panels!r}."
+            )
         th = np.pi * np.arange(n_panels + 1) / n_panels
         pz_ = -0.5 * draft * (1 + np.cos(th))
         pz_[-1] = 0.0
@@ -309,8 +324,8 @@ class ThinSection:
         pb, pf, pw = slice(0, nb), slice(nb, nb + nf), slice(nb + nf, nb + nf + nw)
         # influence at the surface midpoints (values) and at the plate midpoints (∂/∂y)
         fy_m, fz_m = my[pf][:, None], mz[pf][:, None]
-        s1, d1 = _ln_panel(fy_m, fz_m, ay[None], az[None], ey[None], ez[None])
-        s2, d2 = _ln_panel(fy_m, fz_m, -ey[None], ez[None], -ay[None], az[None])
+        s1, d1 = ln_panel(fy_m, fz_m, ay[None], az[None], ey[None], ez[None])
+        s2, d2 = ln_panel(fy_m, fz_m, -ey[None], ez[None], -ay[None], az[None])
         s, d = s1 - s2, d1 - d2
         idx = np.arange(nf)
         d[idx, nb + idx] -= d1[idx, nb + idx]
@@ -344,8 +359,19 @@ class ThinSection:
         known_wake[nb:m] = -d[:, pw]
         flux = np.zeros((m + 1, nb))
         flux[:nb] = -2 * np.pi * np.eye(nb)
-        return cls(body_z=mz[pb], collocation_z=zc, body_length=np.diff(pz_), fs_y=my[pf], fs_length=np.diff(fy), wake_z=mz[pw], b=b,
-                   _lu=sla.lu_factor(mat), _known_fs=known_fs, _known_wake=known_wake, _flux=flux)
+        return cls(
+            body_z=mz[pb],
+            collocation_z=zc,
+            body_length=np.diff(pz_),
+            fs_y=my[pf],
+            fs_length=np.diff(fy),
+            wake_z=mz[pw],
+            b=b,
+            _lu=sla.lu_factor(mat),
+            _known_fs=known_fs,
+            _known_wake=known_wake,
+            _flux=flux,
+        )
 
     def solve(self, body_flux, fs_potential, wake_potential=None):
         """Plate potential φ(0+, z) and free-surface ∂φ/∂z for the plate's ∂φ/∂y, the surface

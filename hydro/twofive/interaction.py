@@ -36,7 +36,7 @@ import math
 import numpy as np
 
 from seakeep.errors import InputError
-from seakeep.hydro.cross2d import _ln_panel
+from seakeep.hydro.twofive.cross import ln_panel
 
 __all__ = ["control_surface", "control_surface_term", "particular_solutions"]
 
@@ -70,8 +70,10 @@ def control_surface(contact, keel_z: float, *, depth: float, n_panels: int = 32,
         raise InputError(f"depth of the control surface must be > 0 m; got {depth!r}.")
     big_h = zc - keel_z + depth
     if big_h <= b:
-        raise InputError(f"a control surface from the waterline point (b = {b:.4g} m) to {depth:.4g} m below the keel "
-                         f"cannot be a circle centred on the centreline: need depth > {b - (zc - keel_z):.4g} m.")
+        raise InputError(
+            f"a control surface from the waterline point (b = {b:.4g} m) to {depth:.4g} m below the keel "
+            f"cannot be a circle centred on the centreline: need depth > {b - (zc - keel_z):.4g} m."
+        )
     h = (big_h**2 - b**2) / (2 * big_h)
     zo = zc - h
     r = big_h - h
@@ -83,7 +85,9 @@ def control_surface(contact, keel_z: float, *, depth: float, n_panels: int = 32,
     if body is not None:
         by, bz = np.asarray(body[0], float), np.asarray(body[1], float)
         if np.any(np.hypot(by, bz - zo) > r * (1 + 1e-9)):
-            raise InputError(f"the control surface of depth {depth:.4g} m cuts the hull; give a larger depth.")
+            raise InputError(
+                f"the control surface of depth {depth:.4g} m cuts the hull; give a larger depth."
+            )
     # from the waterline point down to the centreline, the centre (and the hull) is on the right
     return y, z
 
@@ -93,12 +97,12 @@ def control_surface_term(py, pz, sc_y, sc_z, phi_p, dphi_p, *, sign: float):
     mirror image of S_c (symmetry ``sign``: +1 symmetric, −1 antisymmetric problems).
 
     ``phi_p``, ``dphi_p`` (Nc, K): Φ_p and ∂Φ_p/∂N (N into Ω_c) at the S_c panels' midpoints.
-    Returns (F, K) — the ``extra`` of :meth:`seakeep.hydro.cross2d.CrossSection.solve`.
+    Returns (F, K) — the ``extra`` of :meth:`seakeep.hydro.twofive.cross.CrossSection.solve`.
     """
     ay, az, ey, ez = sc_y[:-1], sc_z[:-1], sc_y[1:], sc_z[1:]
     px, qz = np.asarray(py, float)[:, None], np.asarray(pz, float)[:, None]
-    s1, d1 = _ln_panel(px, qz, ay[None], az[None], ey[None], ez[None])
-    s2, d2 = _ln_panel(px, qz, -ey[None], ez[None], -ay[None], az[None])  # the mirror image, normals kept
+    s1, d1 = ln_panel(px, qz, ay[None], az[None], ey[None], ez[None])
+    s2, d2 = ln_panel(px, qz, -ey[None], ez[None], -ay[None], az[None])  # the mirror image, normals kept
     return (d1 + sign * d2) @ phi_p - (s1 + sign * s2) @ dphi_p
 
 

@@ -22,26 +22,24 @@ from __future__ import annotations
 import math
 import warnings
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
-from scipy.integrate import simpson
 
+from seakeep.arrays import readonly
 from seakeep.errors import InputError, MassBalanceWarning
-from seakeep.hydro.hull import Hull, WettedHull
-from seakeep.hydro.mass import MassProperties
+from seakeep.hydro.geometry.hull import Hull
+from seakeep.hydro.geometry.wetted import volume_integrals, waterplane_integrals
 
-__all__ = ["Hydrostatics", "hydrostatics", "main_particulars", "MASS_TOLERANCE", "LCG_TOLERANCE"]
+if TYPE_CHECKING:  # annotations only: mass.py builds on this module (MassProperties.from_displacement)
+    from seakeep.hydro.geometry.mass import MassProperties
+
+__all__ = ["Hydrostatics", "hydrostatics", "MASS_TOLERANCE", "LCG_TOLERANCE"]
 
 #: Relative difference between m and ρ∇ above which :func:`hydrostatics` warns.
 MASS_TOLERANCE = 0.01
 #: |x_G − x_B| / L above which :func:`hydrostatics` warns (the hull would trim).
 LCG_TOLERANCE = 0.005
-
-
-def _ro(a) -> np.ndarray:
-    a = np.array(a, dtype=float)
-    a.flags.writeable = False
-    return a
 
 
 @dataclass(frozen=True)
@@ -111,10 +109,6 @@ class Hydrostatics:
         return None if self.bm_l is None else float(self.center_of_buoyancy[2] + self.bm_l)
 
 
-def _integrate(f: np.ndarray, x: np.ndarray) -> float:
-    return float(simpson(f, x=x))
-
-
 def _check_physics(rho: float, g: float) -> None:
     if not (math.isfinite(rho) and rho > 0):
         raise InputError(f"rho must be a finite density > 0 kg/m^3 (sea water 1025); got {rho!r}.")
@@ -122,32 +116,16 @@ def _check_physics(rho: float, g: float) -> None:
         raise InputError(f"g must be a finite acceleration > 0 m/s^2 (9.81); got {g!r}.")
 
 
-def _volume_integrals(w: WettedHull):
-    """∇ and the centre of buoyancy, in the vessel frame (exact rotation of hull-frame moments)."""
-    x, area, zc = w.x, w.area, w.centroid_z
-    vol = _integrate(area, x)
-    if vol <= 0.0:
-        return 0.0, None
-    xb_h = _integrate(x * area, x) / vol
-    zb_h = _integrate(zc * area, x) / vol
-    xb, zb = w.to_vessel(xb_h, zb_h)
-    return vol, np.array([float(xb), 0.0, float(zb)])
-
-
-def _waterplane_integrals(w: WettedHull):
-    """A_wp, ∫x dA, ∫x² dA, ∫y² dA and the mean elevation, over the horizontal projection."""
-    b = w.half_breadth
-    xe, ze = w.to_vessel(w.x, w.waterline_z)
-    area = _integrate(2 * b, xe)
-    sx = _integrate(2 * b * xe, xe)
-    ixx = _integrate(2 * b * xe * xe, xe)
-    iyy = _integrate(2.0 / 3.0 * b**3, xe)
-    zf = _integrate(2 * b * ze, xe) / area if area > 0 else 0.0
-    return area, sx, ixx, iyy, zf
-
-
-def hydrostatics(hull: Hull, *, rho: float = 1025.0, g: float = 9.81, mass_properties: MassProperties | None = None,
-                 heave: float = 0.0, pitch: float = 0.0, waterline=None) -> Hydrostatics:
+def hydrostatics(
+    hull: Hull,
+    *,
+    rho: float = 1025.0,
+    g: float = 9.81,
+    mass_properties: MassProperties | None = None,
+    heave: float = 0.0,
+    pitch: float = 0.0,
+    waterline=None,
+) -> Hydrostatics:
     """Hydrostatics of ``hull`` at an attitude, in calm water or below a given waterline.
 
     Parameters
@@ -175,8 +153,8 @@ def hydrostatics(hull: Hull, *, rho: float = 1025.0, g: float = 9.81, mass_prope
     """
     _check_physics(rho, g)
     w = hull.wetted(heave=heave, pitch=pitch, waterline=waterline)
-    vol, cb = _volume_integrals(w)
-    awp, sx, ixx, iyy, zf = _waterplane_integrals(w)
+    vol, cb = volume_integrals(w)
+    awp, sx, ixx, iyy, zf = waterplane_integrals(w)
     xf = sx / awp if awp > 0 else 0.0
     rg = rho * g
     c = np.zeros((6, 6))
@@ -202,21 +180,35 @@ def hydrostatics(hull: Hull, *, rho: float = 1025.0, g: float = 9.81, mass_prope
             gm_l = zb + bm_l - zg
         _check_balance(hull, rho, vol, cb, mass_properties)
     return Hydrostatics(
-        rho=float(rho), g=float(g), heave=float(heave), pitch=float(pitch),
-        displacement_volume=vol, displacement_mass=rho * vol,
-        center_of_buoyancy=None if cb is None else _ro(cb),
+        rho=float(rho),
+        g=float(g),
+        heave=float(heave),
+        pitch=float(pitch),
+        displacement_volume=vol,
+        displacement_mass=rho * vol,
+        center_of_buoyancy=None if cb is None else readonly(cb),
         waterplane_area=awp,
-        center_of_flotation=_ro([xf, 0.0, zf]) if awp > 0 else None,
-        waterplane_first_moment=sx, waterplane_inertia_longitudinal=ixx, waterplane_inertia_transverse=iyy,
-        bm_t=bm_t, bm_l=bm_l, gm_t=gm_t, gm_l=gm_l, stiffness=_ro(c), mass_properties=mass_properties,
+        center_of_flotation=readonly([xf, 0.0, zf]) if awp > 0 else None,
+        waterplane_first_moment=sx,
+        waterplane_inertia_longitudinal=ixx,
+        waterplane_inertia_transverse=iyy,
+        bm_t=bm_t,
+        bm_l=bm_l,
+        gm_t=gm_t,
+        gm_l=gm_l,
+        stiffness=readonly(c),
+        mass_properties=mass_properties,
     )
 
 
 def _check_balance(hull: Hull, rho: float, vol: float, cb, mp: MassProperties) -> None:
     disp = rho * vol
     if disp <= 0:
-        warnings.warn(f"the hull displaces no water but the mass is {mp.mass:.6g} kg; it cannot float.",
-                      MassBalanceWarning, stacklevel=3)
+        warnings.warn(
+            f"the hull displaces no water but the mass is {mp.mass:.6g} kg; it cannot float.",
+            MassBalanceWarning,
+            stacklevel=3,
+        )
         return
     rel = abs(mp.mass - disp) / disp
     if rel > MASS_TOLERANCE:
@@ -224,56 +216,17 @@ def _check_balance(hull: Hull, rho: float, vol: float, cb, mp: MassProperties) -
             f"mass {mp.mass:.6g} kg and displacement rho*V = {disp:.6g} kg differ by {100 * rel:.2f} % "
             f"(threshold {100 * MASS_TOLERANCE:g} %): the hull is not in vertical equilibrium at this "
             "waterline; change the mass or the draft (heave).",
-            MassBalanceWarning, stacklevel=3,
+            MassBalanceWarning,
+            stacklevel=3,
         )
     length = hull.length
     dx = abs(mp.center_of_gravity[0] - cb[0])
     if length > 0 and dx / length > LCG_TOLERANCE:
         warnings.warn(
-            f"x_G = {mp.center_of_gravity[0]:.6g} m and x_B = {cb[0]:.6g} m differ by {100 * dx / length:.2f} % "
-            f"of L (threshold {100 * LCG_TOLERANCE:g} %): the hull is not in trim equilibrium; move G or "
+            f"x_G = {mp.center_of_gravity[0]:.6g} m and x_B = {cb[0]:.6g} m differ by "
+            f"{100 * dx / length:.2f} % of L (threshold {100 * LCG_TOLERANCE:g} %): "
+            "the hull is not in trim equilibrium; move G or "
             "change the pitch.",
-            MassBalanceWarning, stacklevel=3,
+            MassBalanceWarning,
+            stacklevel=3,
         )
-
-
-def main_particulars(hull: Hull) -> dict:
-    """Main particulars at the calm waterline (zero heave and pitch) [SI].
-
-    ``length`` is the waterline length: from the aftmost to the foremost station with
-    waterline breadth, extended to a neighbouring station of zero breadth where the waterline
-    closes (stem or closed stern). ``beam`` is the largest waterline beam 2b, ``draft`` the
-    largest depth of the keel below the waterline.
-    """
-    w = hull.calm
-    x, b, area = w.x, w.half_breadth, w.area
-    wet = np.flatnonzero((b > 0) | (area > 0))
-    if wet.size == 0:
-        raise InputError(f"hull {hull.name!r} does not reach the calm waterline z = 0 at any station.")
-    i0, i1 = int(wet[0]), int(wet[-1])
-    if i0 > 0:
-        i0 -= 1
-    if i1 < len(x) - 1:
-        i1 += 1
-    length = float(x[i1] - x[i0])
-    beam = float(2 * b.max())
-    draft = float(max(s.draft for s in w.sections))
-    vol, cb = _volume_integrals(w)
-    awp, sx, _, _, _ = _waterplane_integrals(w)
-    amax = float(area.max())
-    lbt = length * beam * draft
-    return {
-        "length": length,
-        "beam": beam,
-        "draft": draft,
-        "displacement_volume": vol,
-        "block_coefficient": vol / lbt if lbt > 0 else 0.0,
-        "midship_coefficient": amax / (beam * draft) if beam * draft > 0 else 0.0,
-        "prismatic_coefficient": vol / (amax * length) if amax > 0 else 0.0,
-        "waterplane_coefficient": awp / (length * beam) if beam > 0 else 0.0,
-        "lcb": None if cb is None else float(cb[0]),
-        "lcf": sx / awp if awp > 0 else None,
-        "transom": hull.transom,
-        "transom_area": float(area[0]) if hull.transom else 0.0,
-        "stations": len(x),
-    }

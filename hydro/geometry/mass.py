@@ -1,4 +1,4 @@
-"""Rigid-body mass properties of a vessel (frozen)."""
+"""Rigid-body mass properties of a vessel (frozen), and those of the built-in fast vessel."""
 
 from __future__ import annotations
 
@@ -8,8 +8,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from seakeep.errors import DimensionError, InputError
+from seakeep.hydro.geometry.forms import DEFAULT_VESSEL
+from seakeep.hydro.geometry.hull import Hull
+from seakeep.hydro.geometry.hydrostatics import hydrostatics
 
-__all__ = ["MassProperties", "TYPICAL_RADII_OF_GYRATION"]
+__all__ = ["MassProperties", "TYPICAL_RADII_OF_GYRATION", "default_mass_properties"]
 
 #: Typical radii of gyration of ships as fractions (of B, L, L), used by
 #: :meth:`MassProperties.from_displacement` when none are given: k_xx ≈ 0.30–0.40 B,
@@ -59,7 +62,9 @@ class MassProperties:
         cg.flags.writeable = False
         object.__setattr__(self, "center_of_gravity", cg)
         if (self.radii_of_gyration is None) == (self.inertia is None):
-            raise InputError("give exactly one of radii_of_gyration=(kxx, kyy, kzz) [m] or inertia= (3x3) [kg m^2].")
+            raise InputError(
+                "give exactly one of radii_of_gyration=(kxx, kyy, kzz) [m] or inertia= (3x3) [kg m^2]."
+            )
         if self.radii_of_gyration is not None:
             k = _vec3("radii_of_gyration", self.radii_of_gyration)
             if np.any(k <= 0):
@@ -72,7 +77,9 @@ class MassProperties:
             if not np.all(np.isfinite(inertia)) or not np.allclose(inertia, inertia.T, rtol=1e-10, atol=0):
                 raise InputError("inertia must be a finite symmetric 3x3 matrix about the centre of gravity.")
             if np.any(np.linalg.eigvalsh(inertia) <= 0):
-                raise InputError(f"inertia must be positive definite; eigenvalues {np.linalg.eigvalsh(inertia)}.")
+                raise InputError(
+                    f"inertia must be positive definite; eigenvalues {np.linalg.eigvalsh(inertia)}."
+                )
             k = np.sqrt(np.diag(inertia) / m)
         k = np.array(k, dtype=float)
         k.flags.writeable = False
@@ -81,15 +88,15 @@ class MassProperties:
         object.__setattr__(self, "inertia", inertia)
 
     @classmethod
-    def from_displacement(cls, hull, *, vcg: float, rho: float = 1025.0, radii_of_gyration=None) -> "MassProperties":
+    def from_displacement(
+        cls, hull, *, vcg: float, rho: float = 1025.0, radii_of_gyration=None
+    ) -> "MassProperties":
         """Mass properties of a hull floating freely at its calm waterline.
 
         m = ρ∇ and G above the centre of buoyancy at height ``vcg`` [m, vessel frame z; negative
         below the waterline]. Radii of gyration default to :data:`TYPICAL_RADII_OF_GYRATION`
         (k_xx = 0.35 B, k_yy = k_zz = 0.25 L).
         """
-        from seakeep.hydro.hydrostatics import hydrostatics
-
         if not (isinstance(vcg, (int, float)) and math.isfinite(vcg)):
             raise InputError(f"vcg must be a finite height [m] of G above the waterline; got {vcg!r}.")
         hs = hydrostatics(hull, rho=rho)
@@ -103,8 +110,11 @@ class MassProperties:
                 r["kzz_over_length"] * hull.length,
             )
         xb = hs.center_of_buoyancy
-        return cls(mass=rho * hs.displacement_volume, center_of_gravity=(xb[0], 0.0, float(vcg)),
-                   radii_of_gyration=radii_of_gyration)
+        return cls(
+            mass=rho * hs.displacement_volume,
+            center_of_gravity=(xb[0], 0.0, float(vcg)),
+            radii_of_gyration=radii_of_gyration,
+        )
 
     @property
     def mass_matrix(self) -> np.ndarray:
@@ -125,7 +135,7 @@ class MassProperties:
 
         The weight m g acting at G = (x_G, y_G, z_G) adds −m g z_G to roll and pitch (a high G
         destabilises) and the yaw couplings C46 = m g x_G, C56 = m g y_G: the mass's part of the paper's
-        restoring (eq. 2.21), whose buoyancy part is :func:`~seakeep.hydro.hydrostatics`'.
+        restoring (eq. 2.21), whose buoyancy part is :func:`~seakeep.hydro.geometry.hydrostatics`'.
         Zero outside rows Roll and Pitch.
         """
         c = np.zeros((6, 6))
@@ -146,3 +156,14 @@ class MassProperties:
             center_of_gravity=self.center_of_gravity * factor,
             inertia=self.inertia * factor**5 * rho_ratio,
         )
+
+
+def default_mass_properties(*, scale: float = 1.0, rho: float = 1025.0) -> MassProperties:
+    """Mass properties of the built-in fast vessel floating at its design waterline.
+
+    m = ρ∇ of :meth:`Hull.default <seakeep.hydro.Hull.default>` at ``scale``; G above the centre of
+    buoyancy at z_G = 0.5 T above the waterline (KG = 1.5 T, GM_T ≈ 0.30 B); radii of gyration
+    k_xx = 0.35 B, k_yy = k_zz = 0.25 L (typical values; Keuning's are not in the seed paper).
+    """
+    hull = Hull.default(scale=scale)
+    return MassProperties.from_displacement(hull, vcg=DEFAULT_VESSEL["vcg_ratio"] * hull.draft, rho=rho)

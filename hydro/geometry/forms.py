@@ -1,10 +1,12 @@
 """Hull form constructors: Wigley, Journée's Wigley I–IV, prismatic sections, flat plate, the
 built-in fast vessel.
 
-Every constructor returns a validated :class:`~seakeep.hydro.Hull` in the vessel frame: x
-forward, y to port, z up, z = 0 the design waterline, and the origin above the centre of
-buoyancy (so a :class:`~seakeep.hydro.MassProperties` built from the displacement has its
-centre of gravity on the vertical through the origin, as DESIGN.md's vessel frame asks).
+Every constructor returns the stations as :class:`~seakeep.hydro.geometry.section.HullOffsets`,
+which :class:`~seakeep.hydro.Hull`'s constructors of the same names (``Hull.wigley`` ...) check
+and wrap: vessel frame, x forward, y to port, z up, z = 0 the design waterline, and the origin
+above the centre of buoyancy (so a :class:`~seakeep.hydro.MassProperties` built from the
+displacement has its centre of gravity on the vertical through the origin, as DESIGN.md's vessel
+frame asks).
 """
 
 from __future__ import annotations
@@ -14,8 +16,8 @@ import math
 import numpy as np
 
 from seakeep.errors import HullGeometryError, InputError, check_option
-from seakeep.hydro.hull import Hull, Section
-from seakeep.hydro.mass import MassProperties
+from seakeep.hydro.geometry.section import HullOffsets, Section, validate_contour
+from seakeep.hydro.geometry.wetted import WettedHull, volume_integrals
 
 __all__ = [
     "wigley",
@@ -24,7 +26,6 @@ __all__ = [
     "lewis_coefficients",
     "flat_plate",
     "default_hull",
-    "default_mass_properties",
     "DEFAULT_VESSEL",
 ]
 
@@ -52,7 +53,7 @@ def _section_with_deck(x, y, z, freeboard) -> Section:
 
 
 # ----------------------------------------------------------------------------- Wigley family
-def _wigley_family(eta, *, name, length, beam, draft, n_stations, n_points, freeboard) -> Hull:
+def _wigley_family(eta, *, name, length, beam, draft, n_stations, n_points, freeboard) -> HullOffsets:
     """Hull from a half-breadth function eta(xi, zeta) = 2y/B, xi = 2x/L, zeta = z/T in [-1, 0];
     wall-sided from the waterline to the deck."""
     _positive(length=length, beam=beam, draft=draft)
@@ -68,11 +69,18 @@ def _wigley_family(eta, *, name, length, beam, draft, n_stations, n_points, free
         y[0] = 0.0  # keel point on the centreline
         y = np.maximum(y, 0.0)
         sections.append(_section_with_deck(0.5 * length * s, y, draft * zeta, freeboard))
-    return Hull(sections=tuple(sections), name=name)
+    return HullOffsets(sections=tuple(sections), name=name)
 
 
-def wigley(*, length: float, beam: float, draft: float, n_stations: int = 41, n_points: int = 41,
-           freeboard: float | None = None) -> Hull:
+def wigley(
+    *,
+    length: float,
+    beam: float,
+    draft: float,
+    n_stations: int = 41,
+    n_points: int = 41,
+    freeboard: float | None = None,
+) -> HullOffsets:
     """The parabolic Wigley hull.
 
     y(x, z) = (B/2) (1 − ξ²)(1 − ζ²) with ξ = 2x/L ∈ [−1, 1], ζ = z/T ∈ [−1, 0]; wall-sided from
@@ -93,7 +101,12 @@ def wigley(*, length: float, beam: float, draft: float, n_stations: int = 41, n_
     return _wigley_family(
         lambda s, z: (1 - s * s) * (1 - z * z),
         name=f"Wigley L={length:g} B={beam:g} T={draft:g}",
-        length=length, beam=beam, draft=draft, n_stations=n_stations, n_points=n_points, freeboard=freeboard,
+        length=length,
+        beam=beam,
+        draft=draft,
+        n_stations=n_stations,
+        n_points=n_points,
+        freeboard=freeboard,
     )
 
 
@@ -101,7 +114,7 @@ def wigley(*, length: float, beam: float, draft: float, n_stations: int = 41, n_
 _JOURNEE = {1: (0.3, 1.0), 2: (0.6, 1.0), 3: (0.3, 0.0), 4: (0.6, 0.0)}
 
 
-def journee_wigley(n: int, *, n_stations: int = 41, n_points: int = 41) -> Hull:
+def journee_wigley(n: int, *, n_stations: int = 41, n_points: int = 41) -> HullOffsets:
     """Wigley hull I, II, III or IV of Journée (1992), model scale.
 
     2y/B = (1 − ζ²)(1 − ξ²)(1 + 0.2 ξ²) + α ζ² (1 − ζ⁸)(1 − ξ²)⁴, ξ = 2x/L, ζ = z/T,
@@ -114,9 +127,16 @@ def journee_wigley(n: int, *, n_stations: int = 41, n_points: int = 41) -> Hull:
     beam, alpha = _JOURNEE[n]
     roman = ("I", "II", "III", "IV")[n - 1]
     return _wigley_family(
-        lambda s, z: (1 - z * z) * (1 - s * s) * (1 + 0.2 * s * s) + alpha * z * z * (1 - z**8) * (1 - s * s) ** 4,
+        lambda s, z: (
+            (1 - z * z) * (1 - s * s) * (1 + 0.2 * s * s) + alpha * z * z * (1 - z**8) * (1 - s * s) ** 4
+        ),
         name=f"Journee Wigley {roman}",
-        length=3.0, beam=beam, draft=0.1875, n_stations=n_stations, n_points=n_points, freeboard=None,
+        length=3.0,
+        beam=beam,
+        draft=0.1875,
+        n_stations=n_stations,
+        n_points=n_points,
+        freeboard=None,
     )
 
 
@@ -147,8 +167,17 @@ def lewis_coefficients(*, beam: float, draft: float, sigma: float) -> tuple[floa
     return m, a1, a3
 
 
-def prismatic(*, section: str, beam: float, draft: float, length: float, sigma: float | None = None,
-              n_stations: int = 11, n_points: int = 65, freeboard: float | None = None) -> Hull:
+def prismatic(
+    *,
+    section: str,
+    beam: float,
+    draft: float,
+    length: float,
+    sigma: float | None = None,
+    n_stations: int = 11,
+    n_points: int = 65,
+    freeboard: float | None = None,
+) -> HullOffsets:
     """A constant cross-section extruded from x = −L/2 to +L/2 (both ends cut square).
 
     Parameters
@@ -197,7 +226,9 @@ def prismatic(*, section: str, beam: float, draft: float, length: float, sigma: 
         name = f"Lewis B={beam:g} T={draft:g} sigma={sigma:g}"
     xs = np.linspace(-0.5 * length, 0.5 * length, n_stations)
     try:
-        return Hull(sections=tuple(_section_with_deck(x, y, z, freeboard) for x in xs), name=name)
+        sections = tuple(_section_with_deck(x, y, z, freeboard) for x in xs)
+        validate_contour(0, sections[0].x, sections[0].y, sections[0].z, sections[0].deck)  # all alike
+        return HullOffsets(sections=sections, name=name)
     except HullGeometryError as err:
         if section == "lewis":
             raise HullGeometryError(
@@ -207,7 +238,9 @@ def prismatic(*, section: str, beam: float, draft: float, length: float, sigma: 
         raise
 
 
-def flat_plate(*, length: float, draft: float, n_stations: int = 21, freeboard: float | None = None) -> Hull:
+def flat_plate(
+    *, length: float, draft: float, n_stations: int = 21, freeboard: float | None = None
+) -> HullOffsets:
     """A vertical surface-piercing flat plate of zero thickness in the plane y = 0.
 
     Chapman's (1975) problem: length L from x = −L/2 to +L/2, immersed to depth T, reaching
@@ -218,7 +251,7 @@ def flat_plate(*, length: float, draft: float, n_stations: int = 21, freeboard: 
     freeboard = draft if freeboard is None else float(freeboard)
     _positive(freeboard=freeboard)
     xs = np.linspace(-0.5 * length, 0.5 * length, n_stations)
-    return Hull(
+    return HullOffsets(
         sections=tuple(Section(x=x, y=[0.0, 0.0], z=[-draft, freeboard], deck=freeboard) for x in xs),
         name=f"flat plate L={length:g} T={draft:g}",
     )
@@ -245,7 +278,7 @@ DEFAULT_VESSEL = {
 }
 
 
-def default_hull(*, scale: float = 1.0, n_stations: int = 41, n_points: int = 41) -> Hull:
+def default_hull(*, scale: float = 1.0, n_stations: int = 41, n_points: int = 41) -> HullOffsets:
     """The built-in fast vessel: a transom-stern high-speed displacement hull.
 
     At ``scale`` = 1 it has the main particulars of the model of Keuning (1988) in Table 1 of the
@@ -307,20 +340,22 @@ def default_hull(*, scale: float = 1.0, n_stations: int = 41, n_points: int = 41
         y = np.append(y, y_deck)
         z = np.append(z, freeboard)
         sections.append(Section(x=(xi - 0.5) * length, y=y, z=z, deck=freeboard))
-    hull = Hull(sections=tuple(sections), name="seakeep default fast vessel (Keuning 1988 particulars)")
-    from seakeep.hydro.hydrostatics import hydrostatics
+    # the origin above the centre of buoyancy at the design waterline
+    x_b = _center_of_buoyancy_x(sections)
+    sections = [sec.shifted(dx=-x_b) for sec in sections]
+    if scale != 1.0:
+        sections = [sec.scaled(scale) for sec in sections]
+    return HullOffsets(
+        sections=tuple(sections), name="seakeep default fast vessel (Keuning 1988 particulars)"
+    )
 
-    x_b = hydrostatics(hull).center_of_buoyancy[0]
-    hull = hull.shifted(dx=-x_b)
-    return hull if scale == 1.0 else hull.scaled(scale)
 
-
-def default_mass_properties(*, scale: float = 1.0, rho: float = 1025.0) -> MassProperties:
-    """Mass properties of the built-in fast vessel floating at its design waterline.
-
-    m = ρ∇ of :func:`default_hull` at ``scale``; G above the centre of buoyancy at
-    z_G = 0.5 T above the waterline (KG = 1.5 T, GM_T ≈ 0.30 B); radii of gyration
-    k_xx = 0.35 B, k_yy = k_zz = 0.25 L (typical values; Keuning's are not in the seed paper).
-    """
-    hull = default_hull(scale=scale)
-    return MassProperties.from_displacement(hull, vcg=DEFAULT_VESSEL["vcg_ratio"] * hull.draft, rho=rho)
+def _center_of_buoyancy_x(sections) -> float:
+    """x_B [m] of stations floating at z = 0 (Simpson's rule over the stations, as hydrostatics)."""
+    wet = tuple(sec.clipped(0.0) for sec in sections)
+    _, cb = volume_integrals(
+        WettedHull(sections=wet, heave=0.0, pitch=0.0, waterline_elevation=np.zeros(len(wet)))
+    )
+    if cb is None:
+        raise HullGeometryError("the default vessel's stations displace no water at z = 0.")
+    return float(cb[0])

@@ -95,7 +95,7 @@ class PotentialRate:
     chi_body, chi_fs, chi_fs_dphidz, chi_dipole
         χ on the hull panels, on the surface panels, its ∂/∂z there and its far-field dipole:
         with its body flux ``chi_flux``, what Green's representation needs to evaluate χ in the
-        field (:meth:`~seakeep.hydro.cross2d.CrossSection.influence`).
+        field (:meth:`~seakeep.hydro.twofive.cross.CrossSection.influence`).
     chi_flux
         (N,) ∂χ/∂N on the hull panels.
     field
@@ -179,7 +179,7 @@ def potential_rate(section, motion: ContourMotion, body_potential, fs_potential,
     Parameters
     ----------
     section
-        The factorised :class:`~seakeep.hydro.cross2d.CrossSection` of the contour (symmetric).
+        The factorised :class:`~seakeep.hydro.twofive.cross.CrossSection` of the contour (symmetric).
     motion
         :class:`ContourMotion` of its nodes.
     body_potential
@@ -239,7 +239,14 @@ def potential_rate(section, motion: ContourMotion, body_potential, fs_potential,
     w_fy, _, _ = _field(fy + 0j, a, c, d)  # W is tangent to z = 0: W·∇φ = W_y ∂φ/∂y there
     chi_fs = np.asarray(fs_rate, float) + w_fy * fphi_y
 
-    chi, chi_dz, amp = cs.solve(chi_flux[:, None], chi_fs[:, None], dipole=True)
-    return PotentialRate(hull=chi[:, 0] - wn * vn - ws * phi_s, chi_body=chi[:, 0], chi_flux=chi_flux, chi_fs=chi_fs,
-                         chi_fs_dphidz=chi_dz[:, 0], chi_dipole=float(amp[0]), field=(a, c, d),
-                         tangential_velocity=phi_s)
+    chi, chi_dz, amp = cs.solve_with_dipole(chi_flux[:, None], chi_fs[:, None])
+    return PotentialRate(
+        hull=chi[:, 0] - wn * vn - ws * phi_s,
+        chi_body=chi[:, 0],
+        chi_flux=chi_flux,
+        chi_fs=chi_fs,
+        chi_fs_dphidz=chi_dz[:, 0],
+        chi_dipole=float(amp[0]),
+        field=(a, c, d),
+        tangential_velocity=phi_s,
+    )

@@ -1,0 +1,232 @@
+"""``seakeep demo``: the whole pipeline on the built-in vessel, each stage printing what it found.
+
+Stages: the hull and its hydrostatics → STF hydrodynamics and RAOs → the linear 2.5D theory
+beside STF, its steady flow, Chapman's plate → the state-space radiation model → a 10-minute
+simulation at full scale logged to MCAP and rerun → ride control (passive tabs, LQR, MPC).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+
+import seakeep
+from seakeep.cli.common import print_rao_peaks, print_summary
+from seakeep.cli.hull import print_report, report
+from seakeep.cli.hydro import hydro_run
+from seakeep.conventions import RHO_SEA, G, froude_speed, mps_to_knots
+from seakeep.envs.controllers import LQR, MPC, Passive
+from seakeep.hydro import Hull, default_mass_properties, rao, solve, solve_steady, to_netcdf
+from seakeep.hydro.plot import plot_hull, plot_hydro
+from seakeep.hydro.twofive import march_radiation, radiation_coefficients
+from seakeep.hydro.twofive.thin import impulsive_sway_mass
+from seakeep.retardation import fit_radiation
+from seakeep.retardation.plot import plot_fit
+from seakeep.sim import McapRecorder, RerunRecorder, Sea, default_vessel, simulate
+from seakeep.sim.vessel import DEFAULT_SCALE, cache_dir
+
+__all__ = ["run"]
+
+#: The demo's Froude number (the seed's Fig. 6 case is near it).
+FN = 0.57
+
+
+def run(args) -> int:
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    print(f"seakeep {seakeep.__version__} demo: the built-in fast vessel (scale {args.scale:g})")
+    hull = Hull.default(scale=args.scale)
+    mass = default_mass_properties(scale=args.scale)
+    _hull_stage(hull, mass, out)
+    speed = froude_speed(FN, hull.length)
+    ds = _hydro_stage(hull, mass, speed, out)
+    _twofive_stage(hull, speed, out)
+    _steady_and_plate_stage(hull, speed)
+    _fit_stage(ds, mass, out)
+    vessel, sea = _simulation_stage(out)
+    _ride_control_stage(vessel, sea)
+    print(
+        f"\ndone: everything is in {out}/ (the env: python3 -c 'import gymnasium, seakeep.envs; "
+        'gymnasium.make("seakeep/TrimTab-v0")\'; seakeep env evaluate compares the controllers)'
+    )
+    return 0
+
+
+def _hull_stage(hull, mass, out) -> None:
+    rep = report(hull, mass, rho=RHO_SEA, g=G, heave=0.0, pitch=0.0)
+    print_report(rep)
+    (out / "hull.json").write_text(json.dumps(rep, indent=2) + "\n")
+    hull.to_file(out / "hull.toml")
+    plot_hull(hull, out / "hull.png")
+    print(f"wrote {out / 'hull.json'}, {out / 'hull.toml'} and {out / 'hull.png'}")
+
+
+def _hydro_stage(hull, mass, speed, out):
+    print(f"\nhydrodynamics: STF strip theory at Fn = {FN} (U = {speed:.3g} m/s), head to beam seas")
+    ds, r = hydro_run(
+        hull,
+        mass,
+        speed=speed,
+        theory="stf",
+        nd_min=1.0,
+        nd_max=4.0,
+        n_omega=40,
+        headings_deg=[180.0, 135.0, 90.0],
+        rho=RHO_SEA,
+        g=G,
+        sections=True,
+        progress=True,
+    )
+    to_netcdf(ds, out / "hydro.nc")
+    plot_hydro(ds, out / "hydro.png", rao=r, title=f"built-in vessel, STF, Fn = {FN}")
+    print_rao_peaks(r, g=G)
+    print(f"wrote {out / 'hydro.nc'} and {out / 'hydro.png'}")
+    return ds
+
+
+def _twofive_stage(hull, speed, out) -> None:
+    """Linear 2.5D heave radiation of the demo vessel beside STF, at the seed's Fig. 6 frequencies."""
+    nd = np.array([2.26, 4.97, 6.77])
+    w = nd * math.sqrt(G / hull.length)
+    print("\nlinear 2.5D theory beside STF, heave, at the seed paper's Fig. 6 frequencies")
+    res = {
+        t: solve(hull, forward_speed=speed, omega=w, theory=t, dofs=("Heave", "Pitch"), keep_sections=True)
+        for t in ("2.5d-linear", "stf")
+    }
+    vol = hull.particulars["displacement_volume"]
+    print(
+        f"{'w sqrt(L/g)':>11}  {'A33/(rho V) 2.5D':>17}  {'STF':>6}  "
+        f"{'B33/(rho V) sqrt(L/g) 2.5D':>27}  {'STF':>6}"
+    )
+    sel = dict(influenced_dof="Heave", radiating_dof="Heave")
+    for i, v in enumerate(nd):
+        a = [float(res[t].added_mass.sel(**sel)[i]) / (RHO_SEA * vol) for t in ("2.5d-linear", "stf")]
+        b = [
+            float(res[t].radiation_damping.sel(**sel)[i]) / (RHO_SEA * vol) * math.sqrt(hull.length / G)
+            for t in ("2.5d-linear", "stf")
+        ]
+        print(f"{v:>11.2f}  {a[0]:>17.3f}  {a[1]:>6.3f}  {b[0]:>27.3f}  {b[1]:>6.3f}")
+    to_netcdf(res["2.5d-linear"], out / "hydro_2p5d.nc")
+    print(f"wrote {out / 'hydro_2p5d.nc'}")
+
+
+def _steady_and_plate_stage(hull, speed) -> None:
+    """The linear steady flow of the demo vessel at the seed's trim, and Chapman's plate in sway."""
+    flow = solve_steady(hull, forward_speed=speed, pitch=-math.radians(1.62))
+    x, zeta = flow.wave_profile
+    work = flow.wave_resistance + flow.quadratic_resistance + flow.waterline_energy
+    print(
+        f"\nlinear 2.5D steady flow at 1.62 deg trim (stern down): largest wave elevation at the hull "
+        f"{zeta.max() / hull.draft:.2f} T at x = {x[np.argmax(zeta)]:.3g} m, dynamic vertical force "
+        f"{flow.vertical_force:.3g} N, pitch moment {flow.pitch_moment:.3g} N m, wave resistance "
+        f"{flow.wave_resistance:.3g} N (+ {flow.transom_resistance:.3g} N of the dry transom); "
+        f"energy balance of the march: work {work:.4g} N against {flow.wake_energy:.4g} J/m left in the plane"
+    )
+    plate = Hull.flat_plate(length=hull.length, draft=0.1 * hull.length)
+    m = impulsive_sway_mass(0.1 * hull.length)
+    print(
+        "Chapman's plate (T/L = 0.1) in sway, linear 2.5D with the leading-edge force, against the "
+        "slender-wing limit (A22 = m L, B22 = U m, m = 2 rho T^2 / pi):"
+    )
+    for fn in (0.8, 10.0):
+        u = froude_speed(fn, hull.length)
+        w = np.array([4.0 * math.sqrt(G / hull.length)])
+        rc = radiation_coefficients(march_radiation(plate, w, forward_speed=u), dofs=("Sway",))
+        print(
+            f"  Fn = {fn:>4}: A22/(m L) = {rc.added_mass[0, 0, 0] / (m * hull.length):.3f}, "
+            f"B22/(U m) = {rc.radiation_damping[0, 0, 0] / (u * m):.3f} at w sqrt(L/g) = 4"
+        )
+
+
+def _fit_stage(ds, mass, out) -> None:
+    """State-space radiation model of the demo's STF data: report, force-to-motion check, files."""
+    print("\nretardation: state-space radiation model of the STF data (all five DOFs)")
+    model = fit_radiation(ds)
+    rep = model.report
+    diag = np.eye(len(model.dofs), dtype=bool)
+    print(
+        f"  {rep.n_poles} shared poles ({rep.order} states), "
+        f"slowest pole real part {rep.max_pole_real:.3g} rad/s, R² on the diagonal >= "
+        f"{min(np.nanmin(rep.r2_added_mass[diag]), np.nanmin(rep.r2_damping[diag])):.4f} "
+        f"(A and B), band {rep.band[0]:.3g}-{rep.band[1]:.3g} rad/s"
+    )
+    r0, r1 = rao(ds, mass), rao(model.applied_to(ds), mass)
+    for dof in ("Heave", "Pitch"):
+        x0, x1 = np.abs(r0.sel(dof=dof).values), np.abs(r1.sel(dof=dof).values)
+        print(
+            f"  {dof} RAO of the model against the raw A, B: "
+            f"largest difference {np.abs(x1 - x0).max() / x0.max():.2%} of the peak"
+        )
+    model.to_dataset().to_netcdf(out / "radiation.nc")
+    plot_fit(
+        ds,
+        model,
+        out / "fit.png",
+        title="built-in vessel, STF at Fn 0.57: data against the state-space model",
+    )
+    print(f"wrote {out / 'radiation.nc'} and {out / 'fit.png'}")
+
+
+def _simulation_stage(out):
+    """The main job's time domain: the 40 m vessel, 2.5D radiation, a 10-minute JONSWAP head sea."""
+    u = froude_speed(FN, Hull.default(scale=DEFAULT_SCALE).length)
+    print(
+        f"\nsimulation: the built-in vessel at full scale (L = 40 m), Fn = {FN} (U = {u:.3g} m/s = "
+        f"{float(mps_to_knots(u)):.1f} kn), linear 2.5D radiation with STF excitation, heave and pitch"
+    )
+    vessel = default_vessel(forward_speed=u, theory="2.5d-linear", progress=True)
+    print(
+        f"  radiation model: {vessel.sources['fit']}; slowest free mode decays at "
+        f"{-vessel.max_growth_rate():.3g} 1/s (hydro and fit cached under {cache_dir()})"
+    )
+    sea = Sea.jonswap(hs=2.5, tp=10.0, gamma=3.3)
+    print(
+        "  sea: JONSWAP Hs 2.5 m, Tp 10 s, gamma 3.3, head seas, 200 components, seed 1; "
+        "10 minutes at dt 0.05 s"
+    )
+    run = simulate(
+        vessel,
+        sea,
+        duration=600.0,
+        dt=0.05,
+        seed=1,
+        progress=True,
+        recorders=[McapRecorder(out / "demo.mcap"), RerunRecorder(out / "demo.rrd")],
+    )
+    run.to_netcdf(out / "demo.nc")
+    print_summary(run)
+    print(
+        f"wrote {out / 'demo.nc'}, {out / 'demo.mcap'} (Foxglove, or: seakeep replay {out / 'demo.mcap'}) "
+        f"and {out / 'demo.rrd'} (open with: rerun {out / 'demo.rrd'})"
+    )
+    return vessel, sea
+
+
+def _ride_control_stage(vessel, sea) -> None:
+    """Passive tabs against the LQR and the MPC on the demo's sea: one line each."""
+    print(
+        "\nride control on the same sea (10 minutes, tabs at 7.5 deg passive; control step 0.05 s; "
+        "passenger 10 m forward of the origin)"
+    )
+    print(
+        f"{'controller':<10} {'MSI passenger [%]':>18} {'RMS a passenger [m/s^2]':>24} "
+        f"{'RMS a bow [m/s^2]':>18} {'tab use [deg]':>14}"
+    )
+    base = None
+    pts = {"passenger": (10.0, 0.0), "bow": (16.0, 0.0)}
+    for ctl in (Passive(vessel), LQR(vessel), MPC(vessel, horizon=30)):
+        run = simulate(
+            vessel, sea, duration=600.0, dt=0.05, seed=1, controller=ctl.for_simulate(), points=pts
+        )
+        m = float(run["msi"].sel(point="passenger"))
+        base = m if base is None else base
+        acc = run["vertical_acceleration"].values[1200:]
+        use = np.degrees(np.abs(run["actuator"].values[1200:] - ctl.bias).mean())
+        rel = "" if ctl.name == "passive" else f"  ({(m / base - 1) * 100:+.1f} %)"
+        print(
+            f"{ctl.name:<10} {m:>18.2f} {np.sqrt((acc[:, 0] ** 2).mean()):>24.3f} "
+            f"{np.sqrt((acc[:, 1] ** 2).mean()):>18.3f} {use:>14.2f}{rel}"
+        )

@@ -1,0 +1,43 @@
+"""``seakeep replay``: a logged run's summary, its conversion to rerun, and its re-simulation."""
+
+from __future__ import annotations
+
+import sys
+
+from seakeep.cli.common import print_summary
+from seakeep.sim.replay import read_log, resimulate, to_rerun
+
+__all__ = ["run"]
+
+
+def run(args) -> int:
+    ds = read_log(args.log)
+    a = ds.attrs
+    print(
+        f"{args.log}: {ds.sizes['time']} samples "
+        f"({float(ds['time'].values[-1]) if ds.sizes['time'] else 0:.6g} s), "
+        f"{a.get('radiation_theory', '?')} radiation, U = {float(a.get('forward_speed', 0)):.4g} m/s, "
+        f"seed {a.get('seed', -1)}, {'controlled' if a.get('controlled') else 'open loop'}"
+    )
+    if ds.sizes["time"]:
+        print_summary(ds)
+    if args.rrd or args.viewer:
+        to_rerun(args.log, args.rrd, spawn=args.viewer)
+        if args.rrd:
+            print(f"wrote {args.rrd} (open it with: rerun {args.rrd})")
+    if args.resimulate:
+        _, _, diff = resimulate(args.log)
+        worst = max(diff.values())
+        print(
+            "resimulated from the log's metadata and commands: largest difference "
+            + ", ".join(f"{k} {v:.3g}" for k, v in diff.items())
+            + (" — bit-identical" if worst == 0.0 else "")
+        )
+        if worst > args.tolerance:
+            print(
+                f"seakeep replay: the run differs from its log by {worst:.3g} "
+                f"> --tolerance {args.tolerance:g}",
+                file=sys.stderr,
+            )
+            return 1
+    return 0
