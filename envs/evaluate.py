@@ -19,10 +19,17 @@ from seakeep.envs.controllers import CONTROLLERS
 from seakeep.envs.trimtab import TrimTabEnv
 from seakeep.errors import InputError
 
-__all__ = ["evaluate", "format_table"]
+__all__ = ["evaluate", "format_table", "run_episode"]
 
 
-def _episode(env, ctl, seed, options, steps):
+def run_episode(env, ctl, seed, options, steps) -> dict:
+    """One seeded episode of ``env`` (a TrimTab-v0) under the controller ``ctl`` (called on each
+    observation; ``reset()`` at the start).
+
+    Returns a dict: ``msi`` [%] at the passenger point (the env's running value at the end),
+    ``rms_passenger`` and ``rms_bow`` vertical accelerations [m/s²], ``tab_use_deg`` (the mean
+    deflection from the bias), ``tab_rate_deg_s`` (the RMS tab rate) and ``sea`` (the sea drawn).
+    """
     obs, info = env.reset(seed=seed, options=options)
     ctl.reset()
     a_p, a_b, dev, rates = [], [], [], []
@@ -71,7 +78,8 @@ def evaluate(
         ctl = CONTROLLERS[name](v)
         t0 = time.perf_counter()
         eps = [
-            _episode(env, ctl, s, options, int(steps)) for s in tqdm(seeds, desc=name, disable=not progress)
+            run_episode(env, ctl, s, options, int(steps))
+            for s in tqdm(seeds, desc=name, disable=not progress)
         ]
         res = {
             "msi": np.array([e["msi"] for e in eps]),

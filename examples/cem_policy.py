@@ -47,8 +47,12 @@ class LinearPolicy:
 def batched_returns(thetas, seeds, steps):
     """Returns (P,) of every parameter vector over the same seeds, all copies stepped at once."""
     p, s = len(thetas), len(seeds)
-    venv = gym.make_vec("seakeep/TrimTab-v0", num_envs=p * s, vectorization_mode="vector_entry_point",
-                        max_episode_steps=steps + 1)
+    venv = gym.make_vec(
+        "seakeep/TrimTab-v0",
+        num_envs=p * s,
+        vectorization_mode="vector_entry_point",
+        max_episode_steps=steps + 1,
+    )
     obs, _ = venv.reset(seed=[int(x) for x in np.tile(seeds, p)])
     w = np.repeat(np.stack([t[:16].reshape(2, 8) for t in thetas]), s, axis=0)
     b = np.repeat(np.stack([t[16:18] for t in thetas]), s, axis=0)
@@ -79,20 +83,24 @@ def main(argv=None) -> int:
     for it in range(args.iterations):
         thetas = mean + std * rng.standard_normal((args.population, 18))
         ret = batched_returns(thetas, seeds, args.steps)
-        elite = thetas[np.argsort(ret)[-args.elite:]]
+        elite = thetas[np.argsort(ret)[-args.elite :]]
         mean, std = elite.mean(axis=0), elite.std(axis=0) + 0.02
         print(f"iteration {it + 1:2d}: return best {ret.max():8.2f}, mean {ret.mean():8.2f}")
     from seakeep.envs.controllers import LQR, Passive
-    from seakeep.envs.evaluate import _episode, format_table
+    from seakeep.envs.evaluate import format_table, run_episode
     from seakeep.envs.trimtab import TrimTabEnv
 
     env = TrimTabEnv()
     results = {}
     for ctl in (Passive(env.core.vessel), LQR(env.core.vessel), LinearPolicy(mean)):
-        eps = [_episode(env, ctl, s, None, 2400) for s in range(args.episodes)]
-        results[ctl.name] = {"msi": np.array([e["msi"] for e in eps]),
-                             **{k: float(np.mean([e[k] for e in eps]))
-                                for k in ("rms_passenger", "rms_bow", "tab_use_deg", "tab_rate_deg_s")}}
+        eps = [run_episode(env, ctl, s, None, 2400) for s in range(args.episodes)]
+        results[ctl.name] = {
+            "msi": np.array([e["msi"] for e in eps]),
+            **{
+                k: float(np.mean([e[k] for e in eps]))
+                for k in ("rms_passenger", "rms_bow", "tab_use_deg", "tab_rate_deg_s")
+            },
+        }
     print(format_table(results))
     np.save("cem_policy.npy", mean)
     print("wrote cem_policy.npy (the policy's parameters)")
