@@ -1,12 +1,15 @@
-"""Benchmark: the ride-control env (issue 8).
+"""Benchmark: the ride-control env (issues 8 and 22), each figure beside a reference measured in
+the same run.
 
 1. single env: steps per second of ``gymnasium.make("seakeep/TrimTab-v0")`` (with the wrappers
-   gymnasium adds) against ``gymnasium.make("Pendulum-v1")`` measured in the same run — the
-   target is a step within 3× of Pendulum's; the unwrapped envs too;
+   gymnasium adds) against ``gymnasium.make("Pendulum-v1")`` — target: a step at most 1.5×
+   Pendulum's cost; the unwrapped envs too;
 2. vector env: ``gymnasium.make_vec("seakeep/TrimTab-v0", num_envs=1024,
-   vectorization_mode="vector_entry_point")`` env-steps per second (target ≥ 100 000), beside
-   gymnasium's SyncVectorEnv of 16 Pendulums;
-3. the MPC's QP solve time per step (horizon 50, DAQP through casadi).
+   vectorization_mode="vector_entry_point")`` env-steps per second (target ≥ 500 000, and ≥ 10×
+   gymnasium's SyncVectorEnv of 1024 Pendulums, measured here too);
+3. cold start: ``python -c "import seakeep.envs"`` in a fresh interpreter (best of 5; target
+   under 1 s), beside ``python -c "import gymnasium"``;
+4. the MPC's QP solve time per step (horizon 50, DAQP through casadi).
 
 Step rates are the best of five runs. Prints a table and writes JSON (``bench/results/envs.json``). One core:
 ``OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 python3 bench/envs.py``.
@@ -14,6 +17,7 @@ Step rates are the best of five runs. Prints a table and writes JSON (``bench/re
 
 from __future__ import annotations
 
+import subprocess
 import sys
 import time
 from pathlib import Path
@@ -34,6 +38,16 @@ def _rate(env, steps, action, repeats: int = 5):
             if term or trunc:
                 env.reset()
         best = max(best, steps / (time.perf_counter() - t0))
+    return best
+
+
+def _import_time(module: str, repeats: int = 5) -> float:
+    """Best wall time [s] of ``python -c "import <module>"`` in a fresh interpreter."""
+    best = float("inf")
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        subprocess.run([sys.executable, "-c", f"import {module}"], check=True)
+        best = min(best, time.perf_counter() - t0)
     return best
 
 
@@ -72,18 +86,17 @@ def main() -> int:
         venv.step(act)
     v_rate = n * k / (time.perf_counter() - t0)
     rows.append({"case": f"TrimTab-v0 vector env, {n} envs (env-steps)", "steps_per_s": v_rate})
-    sync = gym.make_vec("Pendulum-v1", num_envs=16, vectorization_mode="sync")
+    sync = gym.make_vec("Pendulum-v1", num_envs=n, vectorization_mode="sync")
     sync.reset(seed=0)
-    sa = np.zeros((16, 1), np.float32)
-    t0 = time.perf_counter()
-    for _ in range(2000):
+    sa = np.zeros((n, 1), np.float32)
+    for _ in range(5):
         sync.step(sa)
-    rows.append(
-        {
-            "case": "Pendulum-v1 SyncVectorEnv, 16 envs (env-steps)",
-            "steps_per_s": 16 * 2000 / (time.perf_counter() - t0),
-        }
-    )
+    t0 = time.perf_counter()
+    for _ in range(k):
+        sync.step(sa)
+    sync_rate = n * k / (time.perf_counter() - t0)
+    rows.append({"case": f"Pendulum-v1 SyncVectorEnv, {n} envs (env-steps)", "steps_per_s": sync_rate})
+    cold = {"seakeep.envs": _import_time("seakeep.envs"), "gymnasium": _import_time("gymnasium")}
 
     env = TrimTabEnv()
     ctl = MPC(env.core.vessel, horizon=50)
@@ -104,6 +117,13 @@ def main() -> int:
         extra = f"{r['vs_pendulum_cost']:.2f}x" if "vs_pendulum_cost" in r else ""
         print(f"{r['case']:<50} {r['steps_per_s']:>10.0f} {extra:>17}")
     print(
+        f"single env {p_rate / r_rate:.2f}x Pendulum's cost (target <= 1.5x); vector env {v_rate:.0f} "
+        f"env-steps/s, {v_rate / sync_rate:.1f}x the SyncVectorEnv of {n} Pendulums "
+        "(targets >= 500000, >= 10x); "
+        f"import seakeep.envs {cold['seakeep.envs']:.2f} s (import gymnasium {cold['gymnasium']:.2f} s; "
+        "target < 1 s)"
+    )
+    print(
         f"MPC (horizon 50, {ctl.n_decision} decision variables, DAQP): median {mpc['median_ms']:.2f} ms, "
         f"p99 {mpc['p99_ms']:.2f} ms, max {mpc['max_ms']:.2f} ms per step (control step 50 ms)"
     )
@@ -112,7 +132,18 @@ def main() -> int:
 
     write(
         "envs",
-        {"rows": rows, "mpc": mpc, "targets": {"single_vs_pendulum": 3.0, "vector_env_steps_per_s": 100000}},
+        {
+            "rows": rows,
+            "mpc": mpc,
+            "import_s": cold,
+            "vector_vs_sync_pendulums": v_rate / sync_rate,
+            "targets": {
+                "single_vs_pendulum": 1.5,
+                "vector_env_steps_per_s": 500000,
+                "vector_vs_sync_pendulums": 10.0,
+                "import_s": 1.0,
+            },
+        },
     )
     return 0
 

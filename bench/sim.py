@@ -1,13 +1,17 @@
-"""Benchmark: the simulator (issue 6).
+"""Benchmark: the simulator's hot loops (issues 6 and 22), each beside a reference measured in
+the same run.
 
 Case: the default vessel (40 m, Fn 0.57, linear 2.5D radiation with STF excitation), heave and
-pitch, a JONSWAP head sea (Hs 2 m, Tp 10 s) of 200 components, dt = 0.01 s:
+pitch (20 states), a JONSWAP head sea (Hs 2 m, Tp 10 s) of 200 components:
 
-1. one open-loop run of 600 s with ``simulate`` — simulated time / wall time (target >= 1000);
-2. the step API (``Simulator.step``, as an env or a controller drives it): the same ratio;
+1. the open loop — one whole ``simulate`` call of 600 s (forcing, recursion, comfort measures and
+   the Dataset) — per step and × real time, at dt 0.05 (target ≤ 3 µs a step, ≥ 10 000× real
+   time) and at dt 0.01; the same with STF radiation (136 states);
+2. the step API as a controller drives it (``Simulator.step`` with tab commands, dt 0.05;
+   target ≤ 20 µs), against the bare numpy loop z ← Φ z + g of the same 20 states (one
+   matrix–vector product and one addition a step: the floor of any Python-level step);
 3. 256 runs of 60 s: ``simulate_many`` (one batched recursion) against 256 single runs through
-   the step API — time per run (target: the batch >= 50x faster per run); also with
-   ``common_frequencies=True`` (one frequency draw, phases per seed).
+   the step API — time per run; also with ``common_frequencies=True``.
 
 Prints a table and writes JSON (``bench/results/sim.json``). One core:
 ``OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 python3 bench/sim.py``.
@@ -20,87 +24,127 @@ import sys
 import time
 from pathlib import Path
 
+import numpy as np
+
+
+def _best(fn, repeats: int = 5) -> float:
+    """The best wall time [s] of ``repeats`` calls of ``fn`` (after one warm-up call)."""
+    fn()
+    best = math.inf
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        fn()
+        best = min(best, time.perf_counter() - t0)
+    return best
+
+
+def _open_loop(v, rz, dt, duration=600.0) -> dict:
+    from seakeep.sim import simulate
+
+    wall = _best(lambda: simulate(v, None, realization=rz, duration=duration, dt=dt), repeats=3)
+    steps = int(round(duration / dt))
+    return {"wall_s": wall, "us_per_step": 1e6 * wall / steps, "realtime_factor": duration / wall}
+
+
+def _step_api(v, rz, dt, n_steps=20000) -> float:
+    """µs per ``Simulator.step`` with tab commands (a controller's loop)."""
+    from seakeep.sim import Simulator
+
+    sim = Simulator(v, rz, dt)
+    cmds = [[np.radians([5.0 + 5.0 * math.sin(0.01 * k), 5.0])] for k in range(n_steps)]
+
+    def run():
+        sim.reset()
+        for c in cmds:
+            sim.step(c)
+
+    return 1e6 * _best(run, repeats=3) / n_steps
+
+
+def _bare_loop(v, dt, n_steps=20000) -> float:
+    """µs per step of the bare numpy recursion z ← Φ z + g on the same states."""
+    from seakeep.sim.cummins import discretise
+
+    d = discretise(v, dt)
+    phi = d.phi
+    g = np.random.default_rng(0).standard_normal((n_steps, phi.shape[0]))
+
+    def run():
+        z = np.zeros(phi.shape[0])
+        for k in range(n_steps):
+            z = phi @ z + g[k]
+
+    return 1e6 * _best(run, repeats=3) / n_steps
+
 
 def main() -> int:
-    from seakeep.sim import Sea, Simulator, default_vessel, simulate, simulate_many
+    from seakeep.sim import Sea, default_vessel, simulate_many
 
     u = 0.57 * math.sqrt(9.81 * 40.0)
     v = default_vessel(forward_speed=u, theory="2.5d-linear")
+    v_stf = default_vessel(forward_speed=u, theory="stf")
     sea = Sea.jonswap(hs=2.0, tp=10.0)
     wq = v.hydro["wave_omega"].values
     lo, hi = sea.frequency_range()
-    rng_range = (max(lo, wq[0]), min(hi, wq[-1]))
-    dt = 0.01
-    rz = sea.realize(forward_speed=u, seed=1, n_components=200, omega_range=rng_range)
-    simulate(v, None, realization=rz, duration=10.0, dt=dt)  # warm-up
-    t0 = time.perf_counter()
-    simulate(v, None, realization=rz, duration=600.0, dt=dt)
-    open_s = time.perf_counter() - t0
+    rz = sea.realize(forward_speed=u, seed=1, n_components=200, omega_range=(max(lo, wq[0]), min(hi, wq[-1])))
 
-    # the same run with STF radiation (zero-speed kernels and speed operators: more memory states)
-    v_stf = default_vessel(forward_speed=u, theory="stf")
-    simulate(v_stf, None, realization=rz, duration=10.0, dt=dt)
-    t0 = time.perf_counter()
-    simulate(v_stf, None, realization=rz, duration=600.0, dt=dt)
-    open_stf = time.perf_counter() - t0
-
-    sim = Simulator(v, rz, dt)
-    n_steps = 6000
-    t0 = time.perf_counter()
-    for _ in range(n_steps):
-        sim.step()
-    step_s = (time.perf_counter() - t0) / n_steps
-
-    runs, dur = 256, 60.0
-    t0 = time.perf_counter()
-    simulate_many(v, sea, seeds=list(range(runs)), duration=dur, dt=dt, n_components=200)
-    batch_per_run = (time.perf_counter() - t0) / runs
-    t0 = time.perf_counter()
-    simulate_many(
-        v,
-        sea,
-        seeds=list(range(runs)),
-        duration=dur,
-        dt=dt,
-        n_components=200,
-        batch=256,
-        common_frequencies=True,
+    rows = []
+    for label, vessel, dt in (
+        ("open loop, 600 s, dt 0.05", v, 0.05),
+        ("open loop, 600 s, dt 0.01", v, 0.01),
+        (f"open loop, STF radiation ({v_stf.radiation.memory.order + 4} states), dt 0.05", v_stf, 0.05),
+    ):
+        rows.append({"case": label, **_open_loop(vessel, rz, dt)})
+    step_us = _step_api(v, rz, 0.05)
+    bare_us = _bare_loop(v, 0.05)
+    rows.append(
+        {
+            "case": "Simulator.step with tab commands (dt 0.05)",
+            "us_per_step": step_us,
+            "realtime_factor": 0.05 / (step_us * 1e-6),
+        }
     )
-    common_per_run = (time.perf_counter() - t0) / runs
-    single_per_run = step_s * dur / dt  # the step API, timed above, for one 60 s run
-    rows = [
-        {"case": "simulate, open loop, 600 s", "wall_s": open_s, "realtime_factor": 600.0 / open_s},
+    rows.append(
         {
-            "case": f"same, STF radiation ({v_stf.radiation.memory.order} memory states, 2.5D "
-            f"{v.radiation.memory.order})",
-            "wall_s": open_stf,
-            "realtime_factor": 600.0 / open_stf,
-        },
-        {"case": "Simulator.step (per step)", "wall_s": step_s, "realtime_factor": dt / step_s},
-        {
-            "case": f"simulate_many, {runs} runs of {dur:g} s (per run)",
-            "wall_s": batch_per_run,
-            "realtime_factor": dur / batch_per_run,
-        },
-        {
-            "case": f"simulate_many, common frequencies, {runs} runs (per run)",
-            "wall_s": common_per_run,
-            "realtime_factor": dur / common_per_run,
-        },
-        {
-            "case": f"single runs through the step API, {dur:g} s (per run)",
-            "wall_s": single_per_run,
-            "realtime_factor": dur / single_per_run,
-        },
-    ]
-    print(f"{'case':<58} {'wall [s]':>10} {'sim/wall':>10}")
+            "case": "reference: bare numpy loop z = Φz + g (20 states)",
+            "us_per_step": bare_us,
+            "realtime_factor": 0.05 / (bare_us * 1e-6),
+        }
+    )
+
+    runs, dur, dt = 256, 60.0, 0.01
+    seeds = list(range(runs))
+    per_run = (
+        _best(lambda: simulate_many(v, sea, seeds=seeds, duration=dur, dt=dt, n_components=200), 1) / runs
+    )
+    common = (
+        _best(
+            lambda: simulate_many(
+                v, sea, seeds=seeds, duration=dur, dt=dt, n_components=200, batch=256, common_frequencies=True
+            ),
+            1,
+        )
+        / runs
+    )
+    single = _step_api(v, rz, dt, n_steps=6000) * 1e-6 * dur / dt
+    for label, wall in (
+        (f"simulate_many, {runs} runs of {dur:g} s, dt {dt} (per run)", per_run),
+        ("simulate_many, common frequencies (per run)", common),
+        (f"single runs through the step API, {dur:g} s (per run)", single),
+    ):
+        rows.append({"case": label, "wall_s": wall, "realtime_factor": dur / wall})
+
+    print(f"{'case':<64} {'µs/step':>9} {'wall [s]':>10} {'sim/wall':>10}")
     for r in rows:
-        print(f"{r['case']:<58} {r['wall_s']:>10.4g} {r['realtime_factor']:>10.0f}")
-    speedup = single_per_run / batch_per_run
-    speedup_common = single_per_run / common_per_run
+        us = f"{r['us_per_step']:.2f}" if "us_per_step" in r else ""
+        wall = f"{r['wall_s']:.4g}" if "wall_s" in r else ""
+        print(f"{r['case']:<64} {us:>9} {wall:>10} {r['realtime_factor']:>10.0f}")
+    ol = rows[0]
     print(
-        f"open loop {600.0 / open_s:.0f}x real time (target >= 1000); batch {speedup:.0f}x faster per run "
-        f"than single step-API runs, {speedup_common:.0f}x with common frequencies (target >= 50)"
+        f"open loop at dt 0.05: {ol['us_per_step']:.2f} µs a step, {ol['realtime_factor']:.0f}x real time "
+        f"(targets <= 3 µs, >= 10000x); Simulator.step {step_us:.1f} µs (target <= 20 µs; the bare numpy "
+        f"loop {bare_us:.1f} µs); simulate_many {single / per_run:.0f}x faster per run than the step API, "
+        f"{single / common:.0f}x with common frequencies"
     )
     sys.path.insert(0, str(Path(__file__).resolve().parent))
     from _report import write
@@ -109,9 +153,9 @@ def main() -> int:
         "sim",
         {
             "rows": rows,
-            "batch_speedup": speedup,
-            "batch_speedup_common_frequencies": speedup_common,
-            "targets": {"realtime": 1000, "batch_speedup": 50},
+            "batch_speedup": single / per_run,
+            "batch_speedup_common_frequencies": single / common,
+            "targets": {"open_loop_us_per_step": 3.0, "open_loop_realtime": 10000, "step_api_us": 20.0},
         },
     )
     return 0

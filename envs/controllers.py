@@ -22,11 +22,13 @@ import math
 import time
 
 import numpy as np
-from scipy.linalg import solve_discrete_are
 
+from seakeep import lazy
 from seakeep.conventions import vertical_arms
 from seakeep.envs.design import LinearModel, Plant, design_plant, linear_model, weighted_plant
 from seakeep.errors import InputError
+
+linalg = lazy.module("scipy.linalg")
 
 __all__ = [
     "linear_model",
@@ -164,7 +166,7 @@ class _ModelBased(Controller):
         for i in range(n):
             q[ns + 2 * i + 1, ns + 2 * i + 1] = float(disturbance[i]) ** 2 * self.dt
         r = np.diag([1e-6] * (2 * n) + [1e-4] + [1e-8] * m)  # m and rad; m/s, rad/s; m/s²; rad
-        p = solve_discrete_are(a.T, meas.T, q, r)
+        p = linalg.solve_discrete_are(a.T, meas.T, q, r)
         self._gain_kf = p @ meas.T @ np.linalg.inv(meas @ p @ meas.T + r)
         self.reset()
 
@@ -209,7 +211,7 @@ class LQR(_ModelBased):
         a2, b2, cw, self._wf = weighted_plant(self.plant.a, self.plant.b, self.plant.c_acc, self.dt)
         q = np.outer(cw, cw) + 1e-12 * np.eye(cw.size)
         r = self.rho * np.eye(self.model.m)
-        p = solve_discrete_are(a2, b2, q, r)
+        p = linalg.solve_discrete_are(a2, b2, q, r)
         self.K = np.linalg.solve(r + b2.T @ p @ b2, b2.T @ p @ a2)
 
     def __call__(self, obs) -> np.ndarray:
@@ -267,7 +269,7 @@ class MPC(_ModelBased):
         e_d = np.zeros((m, ns))
         e_d[:, d_idx] = np.eye(m)
         q = np.outer(c, c) + self.rho * e_d.T @ e_d + 1e-12 * np.eye(ns)
-        p_term = solve_discrete_are(a, b, q, max(float(rho_rate), 1e-9) * np.eye(m))
+        p_term = linalg.solve_discrete_are(a, b, q, max(float(rho_rate), 1e-9) * np.eye(m))
         hess = hess + gam[-1].T @ p_term @ gam[-1]
         self._g_term = 2.0 * gam[-1].T @ p_term @ phi[-1]
         self._h, self._a_con = 2.0 * hess, delta

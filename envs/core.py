@@ -44,11 +44,8 @@ def default_env_vessel(*, fn: float = 0.57, theory: str = "2.5d-linear", lateral
 
 @dataclass(frozen=True)
 class _Maps:
-    """What the single env's step reads, fused once: the accelerations at the bow and the
-    passenger, (2, ns) from the state and (2, n) from the force, and the observation's bounds."""
+    """What the single env's step reads, as plain floats: the observation's bounds."""
 
-    acc_state: np.ndarray
-    acc_force: np.ndarray
     low: list
     high: list
 
@@ -101,18 +98,21 @@ class RideCore:
             [vertical_arms(self.bow, v.dofs), vertical_arms(self.passenger, v.dofs)], axis=1
         )
         self.rate_penalty, self.max_pitch = float(rate_penalty), math.radians(max_pitch_deg)
-        self.sim = BatchSimulator(v, self.dt, self.n, n_components=self.n_components)
+        self.sim = BatchSimulator(v, self.dt, self.n, n_components=self.n_components, point_arms=self._arms)
         self.wf = WfFilter(self.dt, self.n)
         self.msi = RunningMSI(self.dt, self.n)
         self.msi_one = RecordMSI(self.dt)  # copy 0's running MSI in plain floats (see step_one)
         self.bias = 0.5 * self.tabs.max_deflection
         self.realizations = [None] * self.n
         self.seas = [None] * self.n
+        #: (N, 3): each copy's hs [m], tp [s], heading [deg] (the infos' columns, vectorised)
+        self.sea_table = np.full((self.n, 3), np.nan)
         self.observation_space, self.action_space = _spaces(
             self.tabs, roll=self._ir is not None, n_preview=len(self.preview)
         )
         self._one = None
-        self._acc_one = None
+        self._one_state = None
+        self._points_at = self.sim.layout.out_points.start  # the bow's and passenger's ẍ in the outputs
 
     # -- seas ----------------------------------------------------------------------------------
     def draw(self, i, rng, options=None):
@@ -128,13 +128,14 @@ class RideCore:
         rz = realize(self.vessel, sea, rng=rng, n_components=self.n_components)
         self.sim.set_waves(i, rz)
         self.realizations[i], self.seas[i] = rz, {"hs": hs, "tp": tp, "heading": math.degrees(beta)}
+        self.sea_table[i] = (hs, tp, math.degrees(beta))
 
     def reset(self, idx):
         self.sim.reset(idx)
         self.wf.reset(idx)
         self.msi.reset(idx)
         self.msi_one.reset()
-        self._acc_one = None
+        self._one_state = None
 
     # -- step ----------------------------------------------------------------------------------
     def command(self, action) -> np.ndarray:
@@ -166,10 +167,7 @@ class RideCore:
     # -- one copy, fast: the single env's step (the same arithmetic as step/observe) ----------
     def _maps(self) -> _Maps:
         if self._one is None:
-            k = self.sim.kernel
             self._one = _Maps(
-                acc_state=self._arms.T @ k.acc_state.T,
-                acc_force=self._arms.T @ k.acc_force.T,
                 low=self.observation_space.low.astype(float).tolist(),
                 high=self.observation_space.high.astype(float).tolist(),
             )
@@ -177,31 +175,30 @@ class RideCore:
 
     def step_one(self, action):
         """:meth:`step` for the single env: (reward, terminated, info) as floats."""
-        maps = self._maps()
         s = self.sim
-        cmd = (
-            self.bias + min(max(float(action[0]), -1.0), 1.0) * self.bias,
-            self.bias + min(max(float(action[1]), -1.0), 1.0) * self.bias,
-        )
-        d0, d1 = float(s.act[0, 0]), float(s.act[0, 1])
+        a0, a1 = float(action[0]), float(action[1])
+        cmd = [
+            self.bias + (-1.0 if a0 < -1.0 else (1.0 if a0 > 1.0 else a0)) * self.bias,
+            self.bias + (-1.0 if a1 < -1.0 else (1.0 if a1 > 1.0 else a1)) * self.bias,
+        ]
+        d0, d1 = self._last_one()[1]
         diverged = False
         try:
-            s.step_one(cmd)
+            s.step(cmd)
         except ComputationError:
             diverged = True
-        accs = maps.acc_state @ s.z[0] + maps.acc_force @ s.force[0]
-        self._acc_one = accs
-        a_p = float(accs[1])
+        self._one_state = None
+        out, act, acc_bow, a_p = self._last_one()
         a_w = self.wf.step_one(a_p)
         self.msi_one.update(a_p)
-        r0 = (float(s.act[0, 0]) - d0) / self.dt / self.tabs.rate_limit
-        r1 = (float(s.act[0, 1]) - d1) / self.dt / self.tabs.rate_limit
+        scale = 1.0 / (self.dt * self.tabs.rate_limit)
+        r0, r1 = (act[0] - d0) * scale, (act[1] - d1) * scale
         accel = -a_w * a_w
         rate_term = -self.rate_penalty * (r0 * r0 + r1 * r1)
-        pitch = float(s.z[0, self._ip])
+        pitch = out[self._ip]
         terminated = diverged or not math.isfinite(pitch) or abs(pitch) > self.max_pitch
         if self._ir is not None:
-            roll = float(s.z[0, self._ir])
+            roll = out[self._ir]
             terminated = terminated or not math.isfinite(roll) or abs(roll) > self.max_roll
         return (
             accel + rate_term,
@@ -209,31 +206,27 @@ class RideCore:
             {"accel_term": accel, "rate_term": rate_term, "a_w": a_w, "msi": self.msi_one.value()},
         )
 
+    def _last_one(self) -> tuple:
+        """Copy 0's outputs (z, F, ẍ) and deflections as lists of floats, and the vertical
+        accelerations at the bow and the passenger — read once a step."""
+        if self._one_state is None:
+            out = self.sim.outputs[0].tolist()
+            p = self._points_at
+            self._one_state = (out, self.sim.act[0].tolist(), out[p], out[p + 1])
+        return self._one_state
+
     def observe_one(self) -> np.ndarray:
         """:meth:`observe` for the single env."""
         maps = self._maps()
-        s = self.sim
-        z = s.z[0]
-        accs = (
-            self._acc_one if self._acc_one is not None else maps.acc_state @ z + maps.acc_force @ s.force[0]
-        )
+        out, act, acc_bow, acc_p = self._last_one()
         i = self._idx
-        vals = [
-            float(z[i[0]]),
-            float(z[i[1]]),
-            float(z[i[2]]),
-            float(z[i[3]]),
-            float(accs[0]),
-            float(accs[1]),
-            float(s.act[0, 0]),
-            float(s.act[0, 1]),
-        ]
+        vals = [out[i[0]], out[i[1]], out[i[2]], out[i[3]], acc_bow, acc_p, act[0], act[1]]
         if self._ir is not None:
-            vals += [float(z[self._idx_roll[0]]), float(z[self._idx_roll[1]])]
+            vals += [out[self._idx_roll[0]], out[self._idx_roll[1]]]
         if self.preview:
             rz = self.realizations[0]
             vals += (
-                list(rz.elevation(s.time[0], np.array(self.preview), 0.0))
+                list(rz.elevation(self.sim.time_of(0), np.array(self.preview), 0.0))
                 if rz is not None
                 else [0.0] * len(self.preview)
             )
@@ -243,7 +236,7 @@ class RideCore:
 
     def _vertical(self) -> np.ndarray:
         """Vertical accelerations (N, 2) at the bow and the passenger."""
-        return self.sim.acceleration @ self._arms
+        return self.sim.point_acceleration
 
     def observe(self) -> np.ndarray:
         s = self.sim
@@ -263,10 +256,10 @@ class RideCore:
             cols += [s.position[:, self._ir], s.velocity[:, self._ir]]
         if self.preview:
             x = np.array(self.preview)
-            eta = np.zeros((self.n, x.size))
+            eta, t = np.zeros((self.n, x.size)), s.time
             for i, rz in enumerate(self.realizations):
                 if rz is not None:
-                    eta[i] = rz.elevation(s.time[i], x, 0.0)
+                    eta[i] = rz.elevation(t[i], x, 0.0)
             cols += list(eta.T)
         obs = np.nan_to_num(np.stack(cols, axis=1), nan=0.0)  # a diverged copy: bounded and finite
         return np.clip(obs, self.observation_space.low, self.observation_space.high).astype(np.float32)

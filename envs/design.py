@@ -13,13 +13,15 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.linalg import expm
 
+from seakeep import lazy
 from seakeep.conventions import vertical_arms
 from seakeep.errors import InputError, check_option
 from seakeep.sim.actuators import ActuatorSet, Servo
 from seakeep.sim.comfort import WfFilter
-from seakeep.sim.integrate import discretise
+from seakeep.sim.cummins import discretise
+
+linalg = lazy.module("scipy.linalg")
 
 __all__ = ["LinearModel", "linear_model", "passenger_arms", "Plant", "design_plant", "weighted_plant"]
 
@@ -98,7 +100,7 @@ def linear_model(vessel, dt: float, *, passenger=(10.0, 0.0), tab_input: str = "
     k = mem_a.shape[0]
     blk = np.zeros((k + 2 * n, k + 2 * n))
     blk[:k, :k], blk[:k, k:] = mem_a * dt, mem_b * dt
-    em = expm(blk)
+    em = linalg.expm(blk)
     return LinearModel(
         a=a,
         b=b,
@@ -146,7 +148,7 @@ def design_plant(vessel, dt, passenger, *, tab_input, tp, zeta):
     ns, nz = a.shape[0], d.phi.shape[0]
     w_p = 2 * math.pi / tp
     w0 = w_p + w_p**2 * vessel.forward_speed / 9.81
-    res = expm(np.array([[0.0, 1.0], [-(w0**2), -2 * zeta * w0]]) * dt)
+    res = linalg.expm(np.array([[0.0, 1.0], [-(w0**2), -2 * zeta * w0]]) * dt)
     big = np.zeros((ns + 2 * n, ns + 2 * n))
     big[:ns, :ns] = a
     gsum = d.gamma0 + d.gamma1

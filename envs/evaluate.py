@@ -13,7 +13,6 @@ import math
 import time
 
 import numpy as np
-from tqdm.auto import tqdm
 
 from seakeep.envs.controllers import CONTROLLERS
 from seakeep.envs.trimtab import TrimTabEnv
@@ -74,6 +73,8 @@ def evaluate(
     v = env.core.vessel
     out = {}
     seeds = list(range(int(seed), int(seed) + int(episodes)))
+    from tqdm.auto import tqdm  # here: the tqdm package alone takes ~60 ms to import
+
     for name in controllers:
         ctl = CONTROLLERS[name](v)
         t0 = time.perf_counter()

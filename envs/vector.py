@@ -87,11 +87,11 @@ class TrimTabVectorEnv(VectorEnv):
         stepped (``mask``); the sea and ``msi`` = 0 of the copies just reset (as the reset's info)."""
         out = {}
         reset = np.zeros(self.num_envs, bool) if reset is None else reset
-        for k in ("hs", "tp", "heading"):
-            out[k] = np.array([self.core.seas[i][k] for i in range(self.num_envs)])
-            out[f"_{k}"] = np.ones(self.num_envs, bool)
+        every = np.ones(self.num_envs, bool)
+        for j, k in enumerate(("hs", "tp", "heading")):
+            out[k], out[f"_{k}"] = self.core.sea_table[:, j].copy(), every.copy()
         msi = np.zeros(self.num_envs) if (first or terms is None) else np.asarray(terms["msi"], float)
-        out["msi"], out["_msi"] = np.where(reset, 0.0, msi), np.ones(self.num_envs, bool)
+        out["msi"], out["_msi"] = np.where(reset, 0.0, msi), every
         for k in [] if terms is None else ["accel_term", "rate_term", "a_w"]:
             out[k] = np.where(mask, np.asarray(terms[k], float), 0.0)
             out[f"_{k}"] = mask.copy()

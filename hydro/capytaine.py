@@ -2,11 +2,12 @@
 
 from __future__ import annotations
 
-import xarray as xr
-
+from seakeep import lazy
 from seakeep.conventions import dof_indices, from_capytaine_phasor
 from seakeep.errors import InputError
 from seakeep.hydro.dataset import ExcitationArrays, RadiationArrays, hydro_dataset
+
+xr = lazy.module("xarray")
 
 __all__ = ["from_capytaine"]
 

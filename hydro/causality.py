@@ -14,10 +14,12 @@ the band leaves out.
 from __future__ import annotations
 
 import numpy as np
-import xarray as xr
-from scipy.integrate import trapezoid
 
+from seakeep import lazy
 from seakeep.errors import InputError
+
+xr = lazy.module("xarray")
+integrate = lazy.module("scipy.integrate")
 
 __all__ = ["kramers_kronig_added_mass", "kramers_kronig_residual"]
 
@@ -53,7 +55,7 @@ def kramers_kronig_added_mass(omega, damping, *, damping_inf=None):
         den = (w**2 - wi**2).reshape(shape)
         safe = np.where(den == 0, 1.0, den)
         f = np.where(den == 0, slope[i] / (2 * wi), (db - db[i]) / safe)  # smooth part, limit at w' = w
-        smooth = trapezoid(f, w, axis=0)
+        smooth = integrate.trapezoid(f, w, axis=0)
         # below the band the damping is held at its first value: ∫_0^lo (ΔB(lo) − ΔB_i)/(x² − w²) dx
         below = 0.0 if i == 0 else (db[0] - db[i]) * np.log(abs(lo - wi) / (lo + wi)) / (2 * wi)
         # singular part over [0, hi]: PV ∫ dx/(x² − w²) = (1/2w) ln|(hi − w)/(hi + w)|

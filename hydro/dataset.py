@@ -36,10 +36,12 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-import xarray as xr
 
+from seakeep import lazy
 from seakeep.conventions import DOF_NAMES, dof_indices, encounter_frequency
 from seakeep.errors import DimensionError, InputError
+
+xr = lazy.module("xarray")
 
 __all__ = [
     "SCHEMA_VERSION",

@@ -18,10 +18,12 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy.interpolate import CubicSpline
 
+from seakeep import lazy
 from seakeep.errors import InputError
 from seakeep.hydro.geometry.hull import Hull
+
+interpolate = lazy.module("scipy.interpolate")
 
 __all__ = ["michell_resistance", "slender_body_resistance", "wetted_surface"]
 
@@ -46,7 +48,7 @@ def wetted_surface(hull: Hull, *, nz: int = 60, nx: int = 400) -> float:
     centreplane (the hull as a surface y = ±f(x, z); a transom's flat face is not included)."""
     xs, z, f = _half_breadth_grid(hull, nz)
     xf = np.linspace(xs[0], xs[-1], nx)
-    spl = CubicSpline(xs, f, axis=0)
+    spl = interpolate.CubicSpline(xs, f, axis=0)
     ff = spl(xf)
     fx = spl(xf, 1)
     fz = np.gradient(ff, z, axis=1)
@@ -61,7 +63,7 @@ def _wave_integral(hull, forward_speed, *, g, nx, nz, n_lambda, kernel):
     xs, z, f = _half_breadth_grid(hull, nz)
     k0 = g / u**2
     xf = np.linspace(xs[0], xs[-1], nx)
-    fx = CubicSpline(xs, f, axis=0)(xf, 1)  # (nx, nz)
+    fx = interpolate.CubicSpline(xs, f, axis=0)(xf, 1)  # (nx, nz)
     depth = -z[0]
     # lambda up to where exp(2 k0 lambda^2 z) at a tenth of the draft is e^-40
     lam_max = math.sqrt(40.0 / (2 * k0 * 0.1 * depth)) + 1.0

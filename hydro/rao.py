@@ -3,13 +3,15 @@
 from __future__ import annotations
 
 import numpy as np
-import xarray as xr
-from scipy.interpolate import CubicSpline
 
+from seakeep import lazy
 from seakeep.conventions import dof_indices, vertical_arms
 from seakeep.errors import InputError
 from seakeep.hydro.dataset import check_dataset
 from seakeep.hydro.geometry.mass import MassProperties
+
+xr = lazy.module("xarray")
+interpolate = lazy.module("scipy.interpolate")
 
 __all__ = ["rao", "point_motion", "point_acceleration"]
 
@@ -67,8 +69,8 @@ def rao(
         )
     if w.size < 4:
         raise InputError(f"rao needs the radiation data at >= 4 frequencies to interpolate; got {w.size}.")
-    a = CubicSpline(w, ds["added_mass"].values, axis=0)(awe)
-    b = CubicSpline(w, ds["radiation_damping"].values, axis=0)(awe)
+    a = interpolate.CubicSpline(w, ds["added_mass"].values, axis=0)(awe)
+    b = interpolate.CubicSpline(w, ds["radiation_damping"].values, axis=0)(awe)
     f = sub["excitation_force"].values
     wee = we[..., None, None]
     lhs = -(wee**2) * (m + a) + 1j * wee * b + c

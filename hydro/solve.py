@@ -6,7 +6,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from tqdm.auto import tqdm
 
 from seakeep.conventions import G, dof_indices, encounter_frequency
 from seakeep.errors import InputError, check_option
@@ -123,6 +122,8 @@ def solve(
     """
     u, dofs, w = _check_inputs(theory, forward_speed, dofs, omega)
     waves = _waves(wave_omega, wave_direction, u, g)
+    from tqdm.auto import tqdm  # here: the tqdm package alone takes ~60 ms to import
+
     bar = tqdm(total=3 if waves else 2, desc=f"seakeep {theory}", disable=not progress, unit="stage")
     wet = hull.calm
     x = wet.x

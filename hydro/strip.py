@@ -40,11 +40,13 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.integrate import simpson
-from scipy.interpolate import CubicSpline
 
+from seakeep import lazy
 from seakeep.errors import InputError, check_option
 from seakeep.hydro.section2d.solver import SectionSolution, solve_sections
+
+integrate = lazy.module("scipy.integrate")
+interpolate = lazy.module("scipy.interpolate")
 
 __all__ = [
     "StripResult",
@@ -113,7 +115,7 @@ def speed_coupling(dofs) -> tuple:
 
 
 def _integral(f, x):
-    return simpson(f, x=x, axis=-1)
+    return integrate.simpson(f, x=x, axis=-1)
 
 
 def _pressure_form(h, w, x, omega, u):
@@ -204,8 +206,7 @@ class StripResult:
 def section_solutions(contours, omega, *, rho, g, n_panels, max_direct: int = 32) -> SectionSolution:
     """2D solutions at frequencies |ω|: solved directly at up to ``max_direct`` distinct values,
     else on ``max_direct`` log-spaced frequencies and interpolated by cubic splines in ln ω
-    (the potentials and coefficients are smooth in ω once the lid removes irregular frequencies).
-    """
+    (the potentials and coefficients are smooth in ω once the lid removes irregular frequencies)."""
     w = np.unique(np.abs(np.asarray(omega, dtype=float)))
     if w.size <= max_direct:
         return solve_sections(contours, w, rho=rho, g=g, n_panels=n_panels)
@@ -214,7 +215,7 @@ def section_solutions(contours, omega, *, rho, g, n_panels, max_direct: int = 32
     lw, lg = np.log(w), np.log(grid)
 
     def interp(a, axis=1):
-        return CubicSpline(lg, a, axis=axis)(lw)
+        return interpolate.CubicSpline(lg, a, axis=axis)(lw)
 
     return SectionSolution(
         omega=w,

@@ -25,9 +25,8 @@ import warnings
 from dataclasses import dataclass, replace
 
 import numpy as np
-import xarray as xr
-from scipy.linalg import block_diag
 
+from seakeep import lazy
 from seakeep.errors import InputError, SeakeepWarning
 from seakeep.hydro.causality import kramers_kronig_residual
 from seakeep.retardation import vectfit as vf
@@ -41,6 +40,9 @@ from seakeep.retardation.impulse import (
 )
 from seakeep.retardation.model import FitReport, RadiationModel, StateSpace, r_squared
 from seakeep.retardation.passivity import damping_scale, extended_grid, passive_residues, passivity_margin
+
+xr = lazy.module("xarray")
+linalg = lazy.module("scipy.linalg")
 
 __all__ = ["fit_radiation", "TAIL_WEIGHT"]
 
@@ -388,7 +390,7 @@ def _realize(real, pairs, coef, n) -> StateSpace:
         blocks_a.append(np.block([[a.real * eye, -a.imag * eye], [a.imag * eye, a.real * eye]]))
         blocks_b.append(np.vstack([eye, np.zeros((n, n))]))
         blocks_c.append(np.hstack([2 * c1, -2 * c2]))
-    big_a = block_diag(*blocks_a) if blocks_a else np.zeros((0, 0))
+    big_a = linalg.block_diag(*blocks_a) if blocks_a else np.zeros((0, 0))
     big_b = np.vstack(blocks_b) if blocks_b else np.zeros((0, n))
     big_c = np.hstack(blocks_c) if blocks_c else np.zeros((n, 0))
     return StateSpace(big_a, big_b, big_c, np.zeros((n, n)))

@@ -24,11 +24,13 @@ import warnings
 from dataclasses import dataclass
 
 import numpy as np
-import xarray as xr
-from scipy.interpolate import PchipInterpolator
 
+from seakeep import lazy
 from seakeep.errors import DimensionError, InputError, SeakeepWarning
 from seakeep.hydro.dataset import check_dataset
+
+xr = lazy.module("xarray")
+interpolate = lazy.module("scipy.interpolate")
 
 __all__ = [
     "MIN_FREQUENCIES",
@@ -199,7 +201,7 @@ def _dense_grid(w, db, power, coef, u, *, per_interval=8, decades=2.0):
     inner = np.concatenate(
         [np.linspace(w[i], w[i + 1], per_interval, endpoint=False) for i in range(w.size - 1)] + [w[-1:]]
     )
-    f_in = PchipInterpolator(w, db, axis=0)(inner)
+    f_in = interpolate.PchipInterpolator(w, db, axis=0)(inner)
     low = np.linspace(0.0, w[0], 4 * per_interval, endpoint=False)
     t = (low / w[0]).reshape((-1,) + (1,) * (db.ndim - 1))
     f_low = t * db[0] if u == 0.0 else np.broadcast_to(db[0], (low.size,) + db.shape[1:])

@@ -20,10 +20,12 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
-import xarray as xr
-from scipy.linalg import expm
 
+from seakeep import lazy
 from seakeep.errors import InputError
+
+xr = lazy.module("xarray")
+linalg = lazy.module("scipy.linalg")
 
 __all__ = ["StateSpace", "FitReport", "RadiationModel", "r_squared"]
 
@@ -80,7 +82,7 @@ class StateSpace:
         cv = self.C @ v
         out = np.einsum("ik,tk,kj->tij", cv, np.exp(np.outer(t, lam)), vinv_b)
         if not np.all(np.isfinite(out)):  # defective A: fall back on the matrix exponential
-            out = np.stack([self.C @ expm(self.A * ti) @ self.B for ti in t])
+            out = np.stack([self.C @ linalg.expm(self.A * ti) @ self.B for ti in t])
         return out.real
 
 

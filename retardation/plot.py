@@ -6,9 +6,11 @@ import warnings
 from pathlib import Path
 
 import numpy as np
-import xarray as xr
 
+from seakeep import lazy
 from seakeep.retardation.impulse import default_time_grid, impulse_response
+
+xr = lazy.module("xarray")
 
 __all__ = ["plot_fit"]
 

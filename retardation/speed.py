@@ -36,15 +36,17 @@ from __future__ import annotations
 from dataclasses import replace
 
 import numpy as np
-import xarray as xr
-from scipy.linalg import block_diag
 
+from seakeep import lazy
 from seakeep.errors import InputError
 from seakeep.hydro.dataset import RadiationArrays, hydro_dataset
 from seakeep.hydro.strip import speed_coupling
 from seakeep.retardation.fit import fit_radiation
 from seakeep.retardation.model import FitReport, RadiationModel, StateSpace, r_squared
 from seakeep.retardation.passivity import passivity_margin
+
+xr = lazy.module("xarray")
+linalg = lazy.module("scipy.linalg")
 
 __all__ = ["strip_speed_model", "stf_at_speed", "FADE"]
 
@@ -181,7 +183,7 @@ def _speed_memory(hull: RadiationModel, ends: list, u: float, wc: float) -> Stat
         e_l.append(np.vstack([u * mem_k.B @ lm, np.zeros((n, n))]))
         c_l.append(np.hstack([mem_k.C if mem_k is hull.memory else np.zeros((n, m_k)), q_k]))
     return StateSpace(
-        A=block_diag(*a_l), B=np.vstack(b_l), C=np.hstack(c_l), D=np.zeros((n, n)), E=np.vstack(e_l)
+        A=linalg.block_diag(*a_l), B=np.vstack(b_l), C=np.hstack(c_l), D=np.zeros((n, n)), E=np.vstack(e_l)
     )
 
 

@@ -13,7 +13,8 @@ seakeep``, checked by ``tests/test_architecture.py``):
 - :mod:`seakeep.cli` — the ``seakeep`` command line.
 
 The root holds what every part shares: :mod:`seakeep.conventions` (frames, DOFs, phasor sign,
-headings, g, ρ, units), :mod:`seakeep.errors` and :mod:`seakeep.arrays`. docs/architecture.md
+headings, g, ρ, units), :mod:`seakeep.errors`, :mod:`seakeep.arrays` and
+:mod:`seakeep.lazy` (lazy imports of heavy third-party modules). docs/architecture.md
 shows the data flow and the object each stage returns.
 """
 

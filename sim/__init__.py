@@ -22,8 +22,8 @@ It imports :mod:`seakeep.retardation`, :mod:`seakeep.hydro` and the root only.
 """
 
 from seakeep.sim.actuators import TrimTabs, default_trim_tabs
-from seakeep.sim.cummins import CumminsStep
-from seakeep.sim.integrate import Simulator, discretise
+from seakeep.sim.cummins import CumminsStep, discretise
+from seakeep.sim.integrate import Simulator
 from seakeep.sim.recorders import McapRecorder, Recorder, RerunRecorder
 from seakeep.sim.recording import StepLog, point_vertical
 from seakeep.sim.replay import read_log

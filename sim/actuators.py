@@ -26,7 +26,7 @@ import numpy as np
 
 from seakeep.errors import InputError
 
-__all__ = ["Servo", "TrimTabs", "ActuatorSet", "default_trim_tabs"]
+__all__ = ["Servo", "ServoBank", "FloatServos", "TrimTabs", "ActuatorSet", "default_trim_tabs"]
 
 #: Savitsky & Brown (1976): ΔC_L per (c/B) σ δ[deg].
 SAVITSKY_BROWN_FLAP = 0.046
@@ -64,9 +64,46 @@ class Servo:
         s = np.asarray(state, float)
         return _limited(s, np.asarray(command, float), self, np.minimum, np.maximum) + np.zeros_like(s)
 
-    def advance_floats(self, state, command) -> list:
-        """:meth:`advance` for one actuator's inputs as plain floats (a few µs less a step)."""
-        return [_limited(float(s), float(c), self, min, max) for s, c in zip(state, command)]
+
+@dataclass(frozen=True)
+class ServoBank:
+    """The servos of all actuator inputs side by side (the stacked inputs (..., m)): per input
+    its deflection limit ``top`` [rad], largest change a step ``most`` [rad] and lag share
+    ``lag`` (m,), as in :class:`Servo`."""
+
+    top: np.ndarray
+    most: np.ndarray
+    lag: np.ndarray
+
+    def advance(self, state, command) -> np.ndarray:
+        """Deflections (..., m) after one step toward ``command`` (broadcast to ``state``)."""
+        return _limited(np.asarray(state, float), np.asarray(command, float), self, np.minimum, np.maximum)
+
+    def as_floats(self) -> "FloatServos":
+        """The same servos for one copy in plain floats (a single env's step: a few µs less)."""
+        return FloatServos(
+            tuple(Servo(float(t), float(m), float(g)) for t, m, g in zip(self.top, self.most, self.lag))
+        )
+
+
+@dataclass(frozen=True)
+class FloatServos:
+    """:class:`ServoBank` of one copy, input by input with plain floats and comparisons (the
+    arithmetic of :func:`_limited`, a few µs less a step than numpy on two values)."""
+
+    servos: tuple
+
+    def advance(self, state, command) -> list:
+        """Deflections (a list of m floats) after one step from ``state`` toward ``command``
+        (lists of m floats)."""
+        out = []
+        for sv, s, c in zip(self.servos, state, command):
+            top, most = sv.top, sv.most
+            c = 0.0 if c < 0.0 else (top if c > top else c)
+            d = (c - s) * sv.lag
+            s = s + (-most if d < -most else (most if d > most else d))
+            out.append(0.0 if s < 0.0 else (top if s > top else s))
+        return out
 
 
 @dataclass(frozen=True)
@@ -203,6 +240,18 @@ class ActuatorSet:
         g = self._force_each(np.eye(m))
         probe = np.random.default_rng(0).uniform(0.0, 0.1, size=(3, m))
         return g if np.allclose(self._force_each(probe), probe @ g, rtol=1e-12, atol=0.0) else None
+
+    def servo_bank(self, dt: float):
+        """The :class:`ServoBank` of every input at step ``dt`` [s] when every actuator is a
+        servo (has ``servo(dt)``), else None (then :meth:`advance` calls each actuator's own)."""
+        if not self.actuators or not all(hasattr(a, "servo") for a in self.actuators):
+            return None
+        sv = [(a.servo(dt), k) for a, k in zip(self.actuators, self.sizes)]
+        return ServoBank(
+            top=np.concatenate([np.full(k, s.top) for s, k in sv]),
+            most=np.concatenate([np.full(k, s.most) for s, k in sv]),
+            lag=np.concatenate([np.full(k, s.lag) for s, k in sv]),
+        )
 
     def split(self, act) -> list:
         """The stacked inputs (..., m) as one array per actuator."""

@@ -1,55 +1,153 @@
-"""N copies of one vessel stepped together: the batched step API of the vector env.
+"""N copies of one vessel stepped together by one fused step: the kernel of the step API and the envs.
 
 Each copy has its own waves (its own realization, the same number of components), actuator
-states and time; all share the vessel's exact discretisation and its step kernel
-(:class:`~seakeep.sim.cummins.CumminsStep`), so a step is one (N, ns + 2n) × (ns + 2n, ns)
-product, the wave forces one (N, C) complex exponential and a contraction. Step by step it is
-:class:`~seakeep.sim.Simulator` on each copy (``tests/sim/test_batch.py``: equal to 1e-12).
+states and time; all share the vessel's exact discretisation. One step of all copies is
+
+1. the waves: the phasors e^{iω_e t} (N, C) rotated by e^{iω_e dt} (one complex product, no
+   exponential; recomputed exactly every :data:`REFRESH_STEPS` steps so that rounding cannot
+   grow), the force Re Σ_j e_j X_j (N, n) by one real contraction — for one copy folded into
+   the matrix of step 3 (its rows (Re X, −Im X) times those of the wave force);
+2. the servos: deflections toward the commands with lag, rate and deflection limits
+   (:class:`~seakeep.sim.actuators.ServoBank`; plain floats for one copy), written straight
+   into the inputs of step 3;
+3. the Cummins recursion, the actuators' force, the acceleration and the vertical acceleration
+   at given points in **one** matrix product of each copy's row of inputs,
+
+       (z_k, F_k, F_w,k+1, u_k, u_k+1) @ M  =  (z_{k+1}, F_{k+1}, ·, u_{k+1}, ·, ẍ_{k+1}, a_points, check),
+
+   whose first part is the next step's row of inputs. u are the actuators' inputs (their
+   deflections when their force is linear in them, F = u G, else their force); the recursion's
+   columns are :meth:`~seakeep.sim.cummins.CumminsStep.fused` (the actuators' force held over the
+   step, as a digital ride-control system holds it).
+
+No per-step dicts, stacks or exponentials: a step is a handful of numpy calls on one
+preallocated row per copy, and divergence is caught from the last column, Σ_r u_r Σ_j |M_rj|
+(non-finite whenever an input is). :class:`~seakeep.sim.Simulator` is this with one copy;
+step by step the two agree to 1e-12 (``tests/sim/test_batch.py``).
 """
 
 from __future__ import annotations
+
+import math
+from types import SimpleNamespace
 
 import numpy as np
 
 from seakeep.errors import ComputationError, InputError
 from seakeep.sim.actuators import ActuatorSet
-from seakeep.sim.cummins import CumminsStep
-from seakeep.sim.forcing import force_at, force_each, wave_forcing
-from seakeep.sim.integrate import discretise
+from seakeep.sim.cummins import CumminsStep, discretise
+from seakeep.sim.forcing import wave_forcing
 
-__all__ = ["BatchSimulator"]
+__all__ = ["BatchSimulator", "REFRESH_STEPS"]
+
+#: steps between exact recomputations of the wave phasors (their rounding grows ~1e-16 a step)
+REFRESH_STEPS = 1000
+
+
+def _layout(o: int, ns: int, nd: int, p: int, n_points: int) -> SimpleNamespace:
+    """Where things lie in a copy's row of inputs (after ``o`` phasor floats) and of outputs."""
+    w = ns + 2 * nd + 2 * p  # the inputs after the phasors; the outputs' first w are the next ones
+    return SimpleNamespace(
+        o=o,
+        width=w,
+        z=slice(o, o + ns),
+        force=slice(o + ns, o + ns + nd),
+        wave=slice(o + ns + nd, o + ns + 2 * nd),
+        u=slice(o + ns + 2 * nd, o + ns + 2 * nd + p),
+        u_next=slice(o + ns + 2 * nd + p, o + w),
+        out_position=slice(0, nd),
+        out_velocity=slice(nd, 2 * nd),
+        out_force=slice(ns, ns + nd),
+        out_u=slice(ns + 2 * nd, ns + 2 * nd + p),
+        out_acceleration=slice(w, w + nd),
+        out_points=slice(w + nd, w + nd + n_points),
+    )
+
+
+def _step_matrix(fused, *, ns, nd, p, arms) -> np.ndarray:
+    """The step's matrix (see the module notes) from the recursion's columns ``fused``
+    (rows z, F, F_w, u, u⁺; columns z', F', ẍ')."""
+    w = fused.shape[0]
+    acc = fused[:, ns + nd : ns + 2 * nd]
+    m = np.zeros((w, w + nd + arms.shape[1] + 1))
+    m[:, : ns + nd] = fused[:, : ns + nd]
+    m[w - p :, ns + 2 * nd : ns + 2 * nd + p] = np.eye(p)  # u' = u⁺
+    m[:, w : w + nd] = acc
+    m[:, w + nd : -1] = acc @ arms
+    m[:, -1] = np.abs(m[:, :-1]).sum(axis=1)
+    return m
 
 
 class BatchSimulator:
     """``n`` copies of ``vessel`` stepped at ``dt`` [s].
 
-    Attributes (read-only views; (N, …))
-    ------------------------------------
-    time (N,) [s], position, velocity, acceleration, force (N, n), act (N, m) — the deflections
-    of every actuator input, in the vessel's actuator order; ``kernel`` the
+    Parameters
+    ----------
+    vessel
+        :class:`~seakeep.sim.VesselModel`.
+    dt
+        Step [s].
+    n
+        Copies.
+    n_components
+        Wave components of every copy's realization (0: calm water only).
+    memory
+        Include the radiation memory (False: constant A∞, B∞ — for checks).
+    point_arms
+        (n, P) or None: the vertical arms of P points (:func:`~seakeep.conventions.vertical_arms`,
+        one column each) whose vertical accelerations ẍ @ arms the step gives as well
+        (``point_acceleration``), in the same matrix product.
+
+    Attributes (views; (N, …))
+    --------------------------
+    time (N,) [s] (a new array; ``time_of(i)`` one copy's as a float); z (N, ns) the states
+    (x, ẋ, ξ) (writable: a state set by hand is stepped from); position, velocity, force,
+    acceleration (N, n); point_acceleration (N, P); act (N, m) the deflections of every actuator
+    input, in the vessel's actuator order; outputs, the last step's row of outputs (a new array
+    each step, never written again; ``layout`` says where what is). ``kernel`` the
     :class:`~seakeep.sim.cummins.CumminsStep`, ``actuators`` the
     :class:`~seakeep.sim.actuators.ActuatorSet`.
     """
 
-    def __init__(self, vessel, dt: float, n: int, *, n_components: int, memory: bool = True):
+    def __init__(self, vessel, dt: float, n: int, *, n_components: int, memory: bool = True, point_arms=None):
         if int(n) < 1:
             raise InputError(f"n must be >= 1 copies; got {n!r}.")
         self.vessel = vessel
         self.disc = discretise(vessel, dt, memory=memory)
         self.kernel = CumminsStep.from_discretised(self.disc)
         self.actuators = ActuatorSet.of(vessel)
-        self.n = int(n)
-        self._dt = float(dt)
-        nd = len(vessel.dofs)
-        self._c = int(n_components)
-        self._fx = np.zeros((self.n, self._c, nd), complex)
+        self.n, self._dt, self._c = int(n), float(dt), int(n_components)
+        nd, ns, m = len(vessel.dofs), self.kernel.ns, self.actuators.n_inputs
+        self._linear = self.actuators.gain is not None or m == 0
+        #: the u slots hold the deflections themselves (their force is linear in them)
+        self.deflections_in_outputs = self._linear
+        # what the u slots hold: the deflections (F = u G) or, for a nonlinear actuator, its force
+        gain = (self.actuators.gain if m else np.zeros((0, nd))) if self._linear else np.eye(nd)
+        self._arms = (
+            np.zeros((nd, 0)) if point_arms is None else np.asarray(point_arms, float).reshape(nd, -1)
+        )
+        self._base = _step_matrix(self.kernel.fused(gain), ns=ns, nd=nd, p=gain.shape[0], arms=self._arms)
+        self._servo = self.actuators.servo_bank(self._dt)
+        self._servo_floats = None if self._servo is None else self._servo.as_floats()
+        self._fold = self.n == 1  # one copy: its wave amplitudes go into the matrix
+        self.layout = _layout(2 * self._c if self._fold else 0, ns, nd, gain.shape[0], self._arms.shape[1])
+        lay = self.layout
+        self._buf = np.zeros((self.n, lay.o + lay.width))
+        self._row = self._buf[0]
+        self._y = np.zeros((self.n, nd, 2 * self._c))  # the amplitudes as (Re X, −Im X) rows
         self._we = np.zeros((self.n, self._c))
-        self.time = np.zeros(self.n)
-        self.z = np.zeros((self.n, self.kernel.ns))
-        self.act = np.zeros((self.n, self.actuators.n_inputs))
-        self._f_now = np.zeros((self.n, nd))
-        self._acc = None
-        self._servo = None
+        self._rot = np.ones((self.n, self._c), complex)
+        self._e = self._buf[:, : lay.o].view(complex) if self._fold else np.ones((self.n, self._c), complex)
+        self._matrix = self._base
+        self._out = np.zeros((self.n, self._base.shape[1]))
+        self._t0, self._k = np.zeros(self.n), np.zeros(self.n, np.int64)  # t = t₀ + k dt
+        self._k_one = 0  # one copy: its step count as a Python int
+        self._no_copy = np.zeros(self.n, bool)
+        self._no_copy.flags.writeable = False
+        self.act = self._buf[:, lay.u] if self._linear else np.zeros((self.n, m))
+        self._since = 0
+        self._fold_waves()
+        self.reset(np.arange(self.n))
 
     # -- waves ---------------------------------------------------------------------------------
     def set_waves(self, i: int, realization) -> None:
@@ -60,91 +158,194 @@ class BatchSimulator:
                 f"realization with {w.n_components} components for a batch of {self._c}; draw it with "
                 f"n_components={self._c}."
             )
-        self._fx[i] = w.amplitudes if w.n_components else 0.0
+        x = w.amplitudes if w.n_components else np.zeros((self._c, len(self.vessel.dofs)), complex)
+        self._y[i, :, 0::2], self._y[i, :, 1::2] = x.real.T, -x.imag.T
         self._we[i] = w.omega if w.n_components else 0.0
+        self._rot[i] = np.exp(1j * self._we[i] * self._dt)
+        self._e[i] = np.exp(1j * self._we[i] * self.time_of(i))
+        self._fold_waves()
+
+    def _fold_waves(self) -> None:
+        """One copy: the matrix with the rows of its phasors' (Re e, Im e) in front."""
+        if self._fold:
+            wave = slice(self.layout.wave.start - self.layout.o, self.layout.wave.stop - self.layout.o)
+            self._matrix = np.ascontiguousarray(np.vstack([self._y[0].T @ self._base[wave], self._base]))
+
+    def wave_force(self, idx=slice(None)) -> np.ndarray:
+        """The wave force (len(idx), n) of copies ``idx`` at their present phasors."""
+        return np.einsum("rk,rdk->rd", np.ascontiguousarray(self._e[idx]).view(float), self._y[idx])
+
+    def _advance_waves(self) -> None:
+        """The phasors at t + dt; the wave force there into the F_w slots (unless folded)."""
+        self._since += 1
+        if self._since >= REFRESH_STEPS:
+            self._since = 0
+            np.exp(1j * self._we * (self.time[:, None] + self._dt), out=self._e)
+        else:
+            np.multiply(self._e, self._rot, out=self._e)
+        if not self._fold:
+            self._buf[:, self.layout.wave] = np.einsum("rk,rdk->rd", self._e.view(float), self._y)
 
     # -- reset and step ----------------------------------------------------------------------
-    def reset(self, idx) -> None:
-        """Copies ``idx`` (indices or a boolean mask) back to rest at t = 0, actuators at 0."""
+    def reset(self, idx, *, time: float = 0.0) -> None:
+        """Copies ``idx`` (indices or a boolean mask) back to rest at ``time`` [s], actuators at
+        their initial deflections."""
         idx = np.flatnonzero(np.asarray(idx)) if np.asarray(idx).dtype == bool else np.asarray(idx, int)
-        self.time[idx] = 0.0
-        self.z[idx] = 0.0
-        self.act[idx] = 0.0
-        self._f_now[idx] = force_each(self._fx[idx], self._we[idx], self.time[idx]) + self.actuators.force(
-            self.act[idx]
-        )
-        self._acc = None
+        lay = self.layout
+        self._t0[idx], self._k[idx] = float(time), 0
+        if self._fold:
+            self._k_one = 0
+        self._e[idx] = np.exp(1j * self._we[idx] * float(time))
+        act = np.broadcast_to(self.actuators.initial(), (idx.size, self.act.shape[1]))
+        self._buf[idx, lay.o :] = 0.0
+        self.act[idx] = act
+        self._buf[idx, lay.u] = act if self._linear else self.actuators.force(act)
+        self._buf[idx, lay.force] = self.wave_force(idx) + self.actuators.force(act)
+        self._refresh_out(idx)
 
-    def step(self, commands, *, on_divergence: str = "raise"):
-        """Advance every copy one step with ``commands`` (N, m) [rad] (the actuators' inputs).
+    def _refresh_out(self, idx) -> None:
+        """The outputs of copies ``idx`` from their inputs (after a reset or a state set by hand)."""
+        lay = self.layout
+        self._out = self._out.copy()  # the last step's outputs stay as they were handed out
+        self._out[idx, : lay.width] = self._buf[idx, lay.o :]
+        acc = self.kernel.acceleration(self._buf[idx, lay.z], self._buf[idx, lay.force])
+        self._out[idx, lay.out_acceleration] = acc
+        self._out[idx, lay.out_points] = acc @ self._arms
+        self._out[idx, -1] = 0.0
+
+    def set_state(self, i: int, *, position=None, velocity=None) -> None:
+        """Copy ``i`` at the given position and velocity (n,), its memory unchanged."""
+        z = self._buf[i, self.layout.z]
+        nd = len(self.vessel.dofs)
+        if position is not None:
+            z[:nd] = np.asarray(position, float)
+        if velocity is not None:
+            z[nd : 2 * nd] = np.asarray(velocity, float)
+        self._refresh_out([i])
+
+    def _advance_servos(self, commands) -> None:
+        """The new deflections into the u⁺ slots (and ``act`` for a nonlinear actuator) from
+        ``commands`` (N, m) [rad] (one copy: also a list of floats), or None: hold."""
+        u, u_next = self.layout.u, self.layout.u_next
+        if self._servo is None:  # actuators with their own advance: the general path
+            self.act[:] = self.actuators.advance(self.act, commands, self._dt)
+            self._buf[:, u_next] = self.act if self._linear else self.actuators.force(self.act)
+        elif self._fold:
+            now = self._row[u].tolist()
+            self._row[u_next] = self._servo_floats.advance(now, now if commands is None else commands)
+        else:
+            hold = self._buf[:, u]
+            self._buf[:, u_next] = self._servo.advance(hold, hold if commands is None else commands)
+
+    def step(self, commands=None, *, on_divergence: str = "raise"):
+        """Advance every copy one step with ``commands`` (N, m) [rad] (the actuators' inputs;
+        None: every actuator holds its deflection).
 
         A copy whose state turns non-finite raises :class:`ComputationError` (``on_divergence=
-        "raise"``), or is left where it was and flagged (``"freeze"``: the others advance; the
-        return value is the (N,) mask of the copies that diverged)."""
-        cmd = np.asarray(commands, float).reshape(self.n, -1)
-        new = self.actuators.advance(self.act, cmd, self._dt)
-        f_act0 = self.actuators.force(self.act)  # held over the step (zero-order hold), as Simulator does
-        t1 = self.time + self._dt
-        fw1 = force_each(self._fx, self._we, t1)
+        "raise"``: no copy advances), or is left where it was and flagged (``"freeze"``: the
+        others advance). Returns the (N,) mask of the copies that diverged."""
+        if self._fold:
+            return self._step_one(commands, on_divergence)
+        cmd = None if commands is None else np.asarray(commands, float).reshape(self.n, -1)
+        act0 = None if self._linear else self.act.copy()
+        self._advance_waves()
+        if self.act.shape[1]:
+            self._advance_servos(cmd)
         with np.errstate(invalid="ignore", over="ignore"):  # a diverging copy is caught just below
-            z = self.kernel.step(self.z, self._f_now, fw1 + f_act0)
-        bad = ~np.all(np.isfinite(z), axis=1)
-        if bad.any():
-            if on_divergence == "raise":
-                i = int(np.flatnonzero(bad)[0])
-                raise ComputationError(
-                    f"copy {i} of the batch diverged at t = {t1[i]:.4g} s (non-finite state)."
-                )
-            z[bad], t1[bad], new[bad], fw1[bad] = (
-                self.z[bad],
-                self.time[bad],
-                self.act[bad],
-                (self._f_now - f_act0)[bad],
+            out = self._buf @ self._matrix
+        fine = np.isfinite(out[:, -1])
+        if not fine.all():
+            return self._diverged(out, ~fine, act0, on_divergence)
+        self._out = out
+        self._k += 1
+        self._buf[:, self.layout.o :] = out[:, : self.layout.width]
+        return ~fine
+
+    def _step_one(self, commands, on_divergence):
+        """:meth:`step` of one copy: its phasors in the row of inputs, the servos in plain
+        floats; ``commands`` may be a list of floats."""
+        act0 = None if self._linear else self.act.copy()
+        self._advance_waves()
+        if self.act.shape[1]:
+            if commands is not None and type(commands) is not list:
+                commands = np.asarray(commands, float).ravel().tolist()
+            self._advance_servos(commands)
+        out = self._buf @ self._matrix  # (no errstate: a diverging single run raises just below)
+        if not math.isfinite(out[0, -1]):
+            return self._diverged(out, np.ones(1, bool), act0, on_divergence)
+        self._out = out
+        self._k_one += 1
+        self._row[self.layout.o :] = out[0, : self.layout.width]
+        return self._no_copy
+
+    def _diverged(self, out, bad, act0, on_divergence):
+        """The step's end when copies ``bad`` turned non-finite (see :meth:`step`)."""
+        if on_divergence == "raise":
+            i = int(np.flatnonzero(bad)[0])
+            self._undo(np.ones(self.n, bool), act0)
+            raise ComputationError(
+                f"copy {i} of the batch diverged at t = {self.time_of(i) + self._dt:.4g} s (non-finite "
+                f"state in {self._first_bad(out[i])}); check the model's stability and the step."
             )
-        self.z, self.time, self.act = z, t1, new
-        self._f_now = fw1 + self.actuators.force(self.act)
-        self._acc = None
+        good = ~bad
+        out[bad] = self._out[bad]
+        self._out = out
+        self._k += good
+        self._buf[good, self.layout.o :] = out[good, : self.layout.width]
+        self._undo(bad, act0)
         return bad
 
-    def step_one(self, command) -> None:
-        """:meth:`step` for a batch of one with one linear servo actuator (a single env's step):
-        the same kernel and servo with plain floats for the tabs — a few µs instead of tens.
-        Raises ComputationError on a non-finite state."""
-        if self._servo is None:
-            acts = self.vessel.actuators
-            if self.n != 1 or len(acts) != 1 or self.actuators.gain is None or not hasattr(acts[0], "servo"):
-                raise InputError("step_one is for one copy with one linear servo actuator; use step().")
-            self._servo = acts[0].servo(self._dt)
-        gain = self.actuators.gain
-        d0 = self.act[0]
-        new = np.array(self._servo.advance_floats(d0, command))
-        t1 = self.time[0] + self._dt
-        fw1 = force_at(self._fx[0], self._we[0], t1)
-        z = self.kernel.step(self.z[0], self._f_now[0], fw1 + d0 @ gain)
-        if not np.isfinite(z).all():
-            raise ComputationError(f"the vessel diverged at t = {t1:.4g} s (non-finite state).")
-        self.z[0] = z
-        self.time[0] = t1
-        self.act[0] = new
-        self._f_now[0] = fw1 + new @ gain
-        self._acc = None
+    def _undo(self, mask, act0) -> None:
+        """Copies ``mask`` back to their deflections and the phasors of their present time."""
+        if act0 is not None:
+            self.act[mask] = act0[mask]
+        self._e[mask] = np.exp(1j * self._we[mask] * self.time[mask, None])
+
+    def _first_bad(self, row) -> str:
+        """The first DOF whose position or velocity is non-finite in the outputs ``row``."""
+        nd = len(self.vessel.dofs)
+        bad = np.flatnonzero(~np.isfinite(row[: 2 * nd]))
+        return self.vessel.dofs[int(bad[0]) % nd] if bad.size else "the radiation memory"
 
     # -- state --------------------------------------------------------------------------------
+    def time_of(self, i: int) -> float:
+        """Copy ``i``'s time [s] as a float."""
+        k = self._k_one if self._fold else int(self._k[i])
+        return float(self._t0[i]) + k * self._dt
+
+    @property
+    def time(self) -> np.ndarray:
+        """(N,) [s]: t₀ + k dt, each copy's start time and its steps since (a new array)."""
+        k = np.array([self._k_one]) if self._fold else self._k
+        return self._t0 + k * self._dt
+
+    @property
+    def z(self):
+        return self._buf[:, self.layout.z]
+
     @property
     def position(self):
-        return self.z[:, : self.disc.n]
+        return self._buf[:, self.layout.z][:, : len(self.vessel.dofs)]
 
     @property
     def velocity(self):
-        return self.z[:, self.disc.n : 2 * self.disc.n]
-
-    @property
-    def acceleration(self):
-        if self._acc is None:  # once a step
-            with np.errstate(invalid="ignore", over="ignore"):  # NaN for a copy that diverged, no warning
-                self._acc = self.kernel.acceleration(self.z, self._f_now)
-        return self._acc
+        nd = len(self.vessel.dofs)
+        return self._buf[:, self.layout.z][:, nd : 2 * nd]
 
     @property
     def force(self):
-        return self._f_now
+        return self._buf[:, self.layout.force]
+
+    @property
+    def acceleration(self):
+        """ẍ (N, n) at the present state (a frozen copy keeps its last finite one)."""
+        return self._out[:, self.layout.out_acceleration]
+
+    @property
+    def point_acceleration(self):
+        """The vertical accelerations (N, P) at the points of ``point_arms``."""
+        return self._out[:, self.layout.out_points]
+
+    @property
+    def outputs(self):
+        return self._out

@@ -21,9 +21,11 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.special import ndtr
 
+from seakeep import lazy
 from seakeep.errors import InputError
+
+special = lazy.module("scipy.special")
 
 __all__ = [
     "msi",
@@ -55,7 +57,7 @@ def msi(acceleration, dt: float, *, g: float = G) -> float:
     we = math.sqrt(float(np.sum(f**2 * p) / np.sum(p)))
     mu = -0.819 + 2.32 * math.log10(we) ** 2
     z = (math.log10(mean_abs / g) - mu) / 0.4
-    return float(100.0 * ndtr(z))
+    return float(100.0 * special.ndtr(z))
 
 
 def wf_response(f) -> np.ndarray:
@@ -144,10 +146,12 @@ class WfFilter:
 
         fs = 1.0 / float(dt)
         a_big, b_big, c_big, d_big = np.zeros((0, 0)), np.zeros((0, 1)), np.zeros((1, 0)), np.ones((1, 1))
+        self._biquads = []
         for b, a in _wf_sections():
             bz, az = bilinear(b, a, fs=fs)
-            b0, b1, b2 = bz / az[0]
-            a1, a2 = az[1] / az[0], az[2] / az[0]
+            b0, b1, b2 = (float(x) for x in bz / az[0])
+            a1, a2 = float(az[1] / az[0]), float(az[2] / az[0])
+            self._biquads.append((b0, b1, b2, a1, a2))
             # direct form II transposed of one biquad: states (z0, z1)
             ak = np.array([[-a1, 1.0], [-a2, 0.0]])
             bk = np.array([[b1 - a1 * b0], [b2 - a2 * b0]])
@@ -180,11 +184,16 @@ class WfFilter:
         return y
 
     def step_one(self, a: float) -> float:
-        """:meth:`step` of the first signal only, ``a`` a float [m/s²] → a_w (a float)."""
-        w = self.state[0]
-        y = float(self.c @ w) + self.d * a
-        self.state[0] = self.a @ w + self.b * a
-        return y
+        """:meth:`step` of the first signal only, ``a`` a float [m/s²] → a_w (a float): the four
+        biquads one after the other in plain floats (the same states, (z₀, z₁) of each in turn)."""
+        w = self.state[0].tolist()
+        x, new = a, []
+        for k, (b0, b1, b2, a1, a2) in enumerate(self._biquads):
+            y = b0 * x + w[2 * k]
+            new += (b1 * x - a1 * y + w[2 * k + 1], b2 * x - a2 * y)
+            x = y
+        self.state[0] = new
+        return x
 
 
 class RunningMSI:
@@ -207,7 +216,7 @@ class RunningMSI:
         self._last[idx] = 0.0
 
     def update(self, a) -> None:
-        a = np.asarray(a, float).reshape(self._last.shape)
+        a = np.array(a, float).reshape(self._last.shape)  # a copy: it is kept as the last sample
         s = self._s
         first = s[:, 0] == 0
         s[:, 4] += np.where(first, 0.0, (a - self._last) ** 2)
@@ -231,7 +240,7 @@ class RunningMSI:
         we = np.sqrt((sd2 / np.maximum(n - 1, 1)) / self.dt**2 / var_s)
         mu = -0.819 + 2.32 * np.log10(np.maximum(we, 1e-12)) ** 2
         z = (np.log10(abs_s / self.g) - mu) / 0.4
-        return np.where(ok, 100.0 * ndtr(z), 0.0)
+        return np.where(ok, 100.0 * special.ndtr(z), 0.0)
 
 
 class RecordMSI:

@@ -1,28 +1,95 @@
-"""The Cummins step kernel: the one recursion every integrator of :mod:`seakeep.sim` runs.
+"""The Cummins equation in the time domain: its exact discretisation and the one step kernel.
 
-With z = (x, ẋ, ξ) and the exact first-order-hold discretisation of
-:func:`~seakeep.sim.integrate.discretise`, a step is
+    (M + A∞) ẍ + (B∞ + B_v) ẋ + (C + C∞) x + μ = F_wave(t) + F_act(t),
+    ξ' = A_m ξ + B_m ẋ + E_m x,   μ = C_m ξ + D_m ẋ      (the radiation memory, seakeep.retardation)
+
+is written z' = 𝒜 z + ℬ F with z = (x, ẋ, ξ) (:func:`continuous_system`). It is linear and
+time-invariant, so it is discretised exactly for forcing that is linear over each step
+(first-order hold, :func:`discretise`): one matrix exponential of the augmented system gives
 
     z_{k+1} = Φ z_k + Γ₀ F_k + Γ₁ F_{k+1},      ẍ_k = 𝒜_ẋ z_k + ℬ_ẋ F_k,
 
-F the total force (waves and actuators) at the step's ends. :class:`CumminsStep` holds the
-matrices once, transposed for row-major batches: every method works on a state (ns,) or a batch
-of states (..., ns) alike. :meth:`CumminsStep.step` is the step with F known at both ends
-(:class:`~seakeep.sim.Simulator`, :class:`~seakeep.sim.batch.BatchSimulator`);
-:func:`run_forced` is the same recursion for a force known in advance (the open-loop runs of
-:func:`~seakeep.sim.simulate` and :func:`~seakeep.sim.simulate_many`), its forcing terms
-Γ₀ F_k + Γ₁ F_{k+1} computed for every step at once.
+exact for the force's own samples, with an error O(ω² dt²) for its curvature between them.
+:class:`CumminsStep` holds the matrices once, transposed for row-major batches: every method
+works on a state (ns,) or a batch of states (..., ns) alike. :meth:`CumminsStep.fused` is the
+matrix of the step with actuators that :class:`~seakeep.sim.batch.BatchSimulator` (and so
+:class:`~seakeep.sim.Simulator` and the envs) runs; :mod:`seakeep.sim.openloop` runs the
+recursion for a force known in advance (the open-loop runs of :func:`~seakeep.sim.simulate`
+and :func:`~seakeep.sim.simulate_many`) in blocks.
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
 
-from seakeep.errors import ComputationError
+from seakeep import lazy
+from seakeep.errors import InputError
 
-__all__ = ["CumminsStep", "ForcedRun", "run_forced"]
+linalg = lazy.module("scipy.linalg")
+
+__all__ = ["Discretised", "discretise", "continuous_system", "CumminsStep"]
+
+
+@dataclass(frozen=True)
+class Discretised:
+    """Φ, Γ₀ (force at the step's start), Γ₁ (at its end), the continuous 𝒜 and ℬ, and the
+    index slices of x, ẋ and ξ in the state."""
+
+    phi: np.ndarray
+    gamma0: np.ndarray
+    gamma1: np.ndarray
+    a: np.ndarray
+    b: np.ndarray
+    dt: float
+    n: int
+    n_memory: int
+
+
+def _continuous(vessel, memory: bool = True):
+    r = vessel.radiation
+    n = len(vessel.dofs)
+    mem = r.memory
+    m = mem.order if memory else 0
+    mt = vessel.mass_matrix + r.added_mass_inf
+    minv = np.linalg.inv(mt)
+    bd = r.damping_inf + vessel.damping_matrix_extra() + (mem.D if memory else 0.0)
+    cs = vessel.stiffness + r.stiffness_inf
+    a = np.zeros((2 * n + m, 2 * n + m))
+    a[:n, n : 2 * n] = np.eye(n)
+    a[n : 2 * n, :n] = -minv @ cs
+    a[n : 2 * n, n : 2 * n] = -minv @ bd
+    if m:
+        a[n : 2 * n, 2 * n :] = -minv @ mem.C
+        a[2 * n :, n : 2 * n] = mem.B
+        a[2 * n :, :n] = mem.E
+        a[2 * n :, 2 * n :] = mem.A
+    b = np.zeros((2 * n + m, n))
+    b[n : 2 * n] = minv
+    return a, b, n, m
+
+
+def continuous_system(vessel, *, memory: bool = True):
+    """The continuous 𝒜 (2n + m square) and ℬ (forces in) of z' = 𝒜 z + ℬ F, z = (x, ẋ, ξ)."""
+    a, b, _, _ = _continuous(vessel, memory)
+    return a, b
+
+
+def discretise(vessel, dt: float, *, memory: bool = True) -> Discretised:
+    """Exact first-order-hold discretisation of the vessel's linear system at step ``dt`` [s]."""
+    if not (math.isfinite(dt) and dt > 0):
+        raise InputError(f"dt must be > 0 s; got {dt!r}.")
+    a, b, n, m = _continuous(vessel, memory)
+    ns, ni = a.shape[0], b.shape[1]
+    big = np.zeros((ns + 2 * ni, ns + 2 * ni))
+    big[:ns, :ns] = a * dt
+    big[:ns, ns : ns + ni] = b * dt
+    big[ns : ns + ni, ns + ni :] = np.eye(ni)
+    e = linalg.expm(big)
+    phi, g0, g1 = e[:ns, :ns], e[:ns, ns : ns + ni], e[:ns, ns + ni :]
+    return Discretised(phi=phi, gamma0=g0 - g1, gamma1=g1, a=a, b=b, dt=float(dt), n=n, n_memory=m)
 
 
 @dataclass(frozen=True)
@@ -47,7 +114,7 @@ class CumminsStep:
 
     @classmethod
     def from_discretised(cls, d) -> "CumminsStep":
-        """The kernel of a :class:`~seakeep.sim.integrate.Discretised` system."""
+        """The kernel of a :class:`Discretised` system."""
         n, ns = d.n, d.phi.shape[0]
         matrix = np.ascontiguousarray(np.vstack([d.phi.T, d.gamma0.T, d.gamma1.T]))
         return cls(
@@ -68,6 +135,22 @@ class CumminsStep:
         its end: one matrix product."""
         return np.concatenate((z, f0, f1), axis=-1) @ self.matrix
 
+    def fused(self, gain) -> np.ndarray:
+        """The one matrix of a fused step with actuators (see :mod:`seakeep.sim.batch`):
+
+            (z_k, F_k, F_w,k+1, u_k, u_k+1) @ M = (z_{k+1}, F_{k+1}, ẍ_{k+1}),
+
+        F_{k+1} = F_w,k+1 + u_{k+1} G the total force at the step's end, the actuators' force
+        u_k G held over the step (zero-order hold), ẍ_{k+1} = z_{k+1} 𝒜_ẋ + F_{k+1} ℬ_ẋ.
+        ``gain`` G (p, n); M is (ns + 2n + 2p, ns + 2n)."""
+        ns, n = self.ns, self.n
+        g = np.asarray(gain, float).reshape(-1, n)
+        p = g.shape[0]
+        g0, g1 = self.matrix[ns : ns + n], self.matrix[ns + n :]
+        mz = np.vstack([self.phi_t, g0, g1, g @ g1, np.zeros((p, ns))])
+        mf = np.vstack([np.zeros((ns + n, n)), np.eye(n), np.zeros((p, n)), g])
+        return np.ascontiguousarray(np.hstack([mz, mf, mz @ self.acc_state + mf @ self.acc_force]))
+
     def forcing(self, f0, f1) -> np.ndarray:
         """Γ₀ F_k + Γ₁ F_{k+1} (..., ns) of forces known in advance (F_k, F_{k+1} (..., n))."""
         ns, n = self.ns, self.n
@@ -76,51 +159,3 @@ class CumminsStep:
     def acceleration(self, z, f) -> np.ndarray:
         """ẍ (..., n) of the state z (..., ns) under the force f (..., n)."""
         return z @ self.acc_state + f @ self.acc_force
-
-
-@dataclass(frozen=True)
-class ForcedRun:
-    """Position, velocity and acceleration (R, T, n) of R runs from rest."""
-
-    position: np.ndarray
-    velocity: np.ndarray
-    acceleration: np.ndarray
-
-
-def run_forced(kernel: CumminsStep, force, *, bar=None) -> ForcedRun:
-    """R runs from rest (z₀ = 0) under forces known in advance, ``force`` (R, T, n).
-
-    The recursion runs time-major, so that each step reads and writes contiguous rows: one
-    (R, ns) × (ns, ns) product a step, the forcing Γ₀ F_k + Γ₁ F_{k+1} of all steps computed
-    before. ``bar``: a progress bar (``update``, ``close``) or None. Raises
-    :class:`~seakeep.errors.ComputationError` when the states turn non-finite.
-    """
-    r, nt, n = force.shape
-    ns = kernel.ns
-    ft = np.ascontiguousarray(force.transpose(1, 0, 2))  # (T, R, n)
-    g = np.zeros((nt, r, ns))
-    g[:-1] = kernel.forcing(ft[:-1], ft[1:])  # (the last row stays unused)
-    phi_t = kernel.phi_t
-    pv = np.zeros((nt, r, 2 * n))
-    acc = np.zeros((nt, r, n))
-    zk = np.zeros((r, ns))
-    tmp = np.empty((r, ns))
-    acc[0] = ft[0] @ kernel.acc_force
-    for k in range(nt - 1):
-        np.dot(zk, phi_t, out=tmp)
-        np.add(tmp, g[k], out=zk)
-        pv[k + 1] = zk[:, : 2 * n]
-        acc[k + 1] = zk @ kernel.acc_state
-        if bar is not None and k % 1000 == 0:
-            bar.update(min(1000, nt - 1 - k))
-    acc[1:] += ft[1:] @ kernel.acc_force
-    if not np.all(np.isfinite(zk)):
-        raise ComputationError(
-            "the simulation diverged (non-finite states); check the model's stability "
-            "(VesselModel.max_growth_rate) and the step."
-        )
-    return ForcedRun(
-        position=pv[..., :n].transpose(1, 0, 2),
-        velocity=pv[..., n:].transpose(1, 0, 2),
-        acceleration=acc.transpose(1, 0, 2),
-    )

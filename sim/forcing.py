@@ -2,20 +2,21 @@
 
 :func:`wave_forcing` turns a realization into the per-component force amplitudes and signed
 encounter frequencies (:class:`WaveForcing`), in phase with η at the origin. The force is then
-evaluated in one place for each use: :func:`force_at` (one realization at given times: the step
-API), :func:`force_each` (a batch of realizations, each at its own time: the batched step API) and
-:func:`force_series` (realizations on one time grid, by repeated rotation: the open-loop runs).
+evaluated in one place for each use: :func:`force_at` (one realization at given times),
+:func:`force_series` (realizations on one time grid, in blocks by matrix products: the
+open-loop runs); the batched step API rotates its own phasors (:mod:`seakeep.sim.batch`).
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
 
 from seakeep.errors import InputError
 
-__all__ = ["WaveForcing", "ForcedSeries", "wave_forcing", "force_at", "force_each", "force_series"]
+__all__ = ["WaveForcing", "ForcedSeries", "wave_forcing", "force_at", "force_series", "sinusoids"]
 
 
 @dataclass(frozen=True)
@@ -64,11 +65,6 @@ def force_at(amplitudes, omega, t) -> np.ndarray:
     return np.real(np.exp(1j * np.multiply.outer(t, omega)) @ amplitudes)
 
 
-def force_each(amplitudes, omega, t) -> np.ndarray:
-    """R realizations' forces, ``amplitudes`` (R, N, n), ``omega`` (R, N), copy r at time t[r] → (R, n)."""
-    return np.einsum("nc,ncd->nd", np.exp(1j * t[:, None] * omega), amplitudes).real
-
-
 @dataclass(frozen=True)
 class ForcedSeries:
     """The wave force (R, T, n) and the elevation at the origin (R, T) of R realizations."""
@@ -77,49 +73,45 @@ class ForcedSeries:
     elevation: np.ndarray
 
 
-def force_series(forcing: WaveForcing, t, *, elevation=None, chunk: int | None = None) -> ForcedSeries:
+def force_series(forcing: WaveForcing, t, *, elevation=None) -> ForcedSeries:
     """The force of R realizations (``forcing`` stacked, (R, N, n)) on one uniform time grid ``t``
-    (T,), with e^{iω t} by repeated rotation (a product a step, not an exponential; rounding grows
-    like the steps in a chunk × 1e-16), evaluated in chunks of ``chunk`` steps (memory
-    O(chunk · N · R)). With ``elevation`` (R, N) — the components' a e^{iφ} — the elevation at the
-    origin comes out of the same rotations (else it is zero). When every realization has the same
-    frequencies, one set of rotations serves them all and the forces come from one matrix product.
+    (T,), with the elevation at the origin when ``elevation`` (R, N) — the components' a e^{iφ} —
+    is given (else it is zero).
+
+    Blocks of the record by matrix products: with t = t₀ + (bB + j) dt,
+
+        F(t) = Re Σ_c e^{iω_c j dt} · (X_c e^{iω_c (t₀ + bB dt)}),
+
+    so the whole record is one real product (B, 2N) @ (2N, ⌈T/B⌉ q) of the block's phasors
+    (cos, sin) and each block's start times the amplitudes, q = n (+ 1 for the elevation), with
+    B ≈ √T: (B + T/B) N exponentials, exact (no rotation rounding), and a product that stays in
+    the cache. Runs that share their frequencies share the block's phasors and one product.
     """
     fx, we = forcing.amplitudes, forcing.omega
     r, nt, n = we.shape[0], t.size, fx.shape[2]
     force, eta = np.zeros((r, nt, n)), np.zeros((r, nt))
     if we.shape[1] == 0:
         return ForcedSeries(force=force, elevation=eta)
-    if r > 1 and np.all(we == we[:1]):
-        _shared(fx, we[0], t, elevation, force, eta)
-    else:
-        if chunk is None:
-            chunk = int(max(64, min(4000, 2_000_000 // max(1, r * we.shape[1]))))
-        step = np.exp(1j * we * (t[1] - t[0])) if nt > 1 else np.ones_like(we, dtype=complex)  # (R, N)
-        for a in range(0, nt, chunk):
-            b = min(nt, a + chunk)
-            e = np.broadcast_to(step[:, None, :], (r, b - a, we.shape[1])).copy()
-            e[:, 0] = np.exp(1j * we * t[a])
-            np.cumprod(e, axis=1, out=e)
-            force[:, a:b] = np.matmul(e, fx).real  # (R, T, N) @ (R, N, n)
-            if elevation is not None:
-                eta[:, a:b] = np.einsum("rtj,rj->rt", e, elevation).real
+    amps = fx if elevation is None else np.concatenate([fx, np.asarray(elevation)[..., None]], axis=2)
+    dt = float(t[1] - t[0]) if nt > 1 else 0.0
+    groups = [slice(None)] if r > 1 and np.all(we == we[:1]) else [slice(i, i + 1) for i in range(r)]
+    for sel in groups:
+        out = sinusoids(we[sel][0], amps[sel], t0=float(t[0]), dt=dt, nt=nt)
+        force[sel] = out[..., :n]
+        if elevation is not None:
+            eta[sel] = out[..., n]
     return ForcedSeries(force=force, elevation=eta)
 
 
-def _shared(fx, w0, t, elevation, force, eta) -> None:
-    """:func:`force_series` when all R runs share the frequencies ``w0`` (N,): one set of
-    rotations, the forces of all runs from one matrix product (T, N) @ (N, R n); fills ``force``
-    and ``eta`` in place."""
-    r, nt, n = fx.shape[0], t.size, fx.shape[2]
-    step0 = np.exp(1j * w0 * (t[1] - t[0])) if nt > 1 else np.ones_like(w0, dtype=complex)
-    fx_all = fx.transpose(1, 0, 2).reshape(w0.size, r * n)
-    big = max(64, min(4000, 4_000_000 // max(1, w0.size)))
-    for a in range(0, nt, big):
-        b = min(nt, a + big)
-        e = np.broadcast_to(step0, (b - a, w0.size)).copy()
-        e[0] = np.exp(1j * w0 * t[a])
-        np.cumprod(e, axis=0, out=e)
-        force[:, a:b] = (e @ fx_all).real.reshape(b - a, r, n).transpose(1, 0, 2)
-        if elevation is not None:
-            eta[:, a:b] = (e @ elevation.T).real.T
+def sinusoids(omega, amplitudes, *, t0: float, dt: float, nt: int) -> np.ndarray:
+    """Re Σ_c a_c e^{iω_c t} on t = t₀ + k dt, k < ``nt``, for ``amplitudes`` (R, N, q) complex
+    sharing ``omega`` (N,) [rad/s] → (R, nt, q) — the block product of :func:`force_series`."""
+    r, nc, q = amplitudes.shape
+    b = max(1, math.isqrt(max(nt - 1, 0)) + 1)
+    nb = -(-nt // b)
+    p = np.exp(1j * np.multiply.outer(np.arange(b) * dt, omega))  # (B, N)
+    start = np.exp(1j * np.multiply.outer(t0 + np.arange(nb) * (b * dt), omega))  # (nb, N)
+    qc = start[:, None, :, None] * amplitudes[None]  # (nb, R, N, q)
+    rhs = np.concatenate([qc.real, -qc.imag], axis=2).transpose(2, 0, 1, 3).reshape(2 * nc, nb * r * q)
+    res = np.hstack([p.real, p.imag]) @ rhs  # (B, nb R q)
+    return res.reshape(b, nb, r, q).transpose(2, 1, 0, 3).reshape(r, nb * b, q)[:, :nt]

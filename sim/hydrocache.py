@@ -14,12 +14,14 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-import xarray as xr
 
 import seakeep
+from seakeep import lazy
 from seakeep.hydro import solve
 from seakeep.hydro.dataset import load, to_netcdf
 from seakeep.retardation import RadiationModel, fit_radiation, strip_speed_model
+
+xr = lazy.module("xarray")
 
 __all__ = ["cache_dir", "cache_key", "CACHE_LAYOUT", "FrequencyGrid", "hydro_and_fit"]
 

@@ -153,16 +153,17 @@ class RunLog:
         """Vertical accelerations (T, P) at the log's points of the DOF accelerations (T, n)."""
         return np.stack([point_vertical(acc, self.vessel.dofs, p) for p in self.points.values()], axis=1)
 
-    def write(self, cols: RunColumns, k0: int, k1: int, reward=None) -> None:
+    def write(self, cols: RunColumns, k0: int, k1: int, reward=None, *, eta=None) -> None:
         """Hand samples k0 … k1 − 1 to the sinks; fills ``self.eta`` there (the run's elevation,
-        computed once)."""
+        computed once, or the given ``eta`` of those samples)."""
         if not self.recorders or k1 <= k0:
             return
         sl = slice(k0, k1)
         t = cols.time
         if self.eta is None:
             self.eta = np.full(t.size, np.nan)
-        eta = self.realization.elevation(t[sl]) if self.realization is not None else np.zeros(k1 - k0)
+        if eta is None:
+            eta = self.realization.elevation(t[sl]) if self.realization is not None else np.zeros(k1 - k0)
         self.eta[sl] = eta
         block = {
             "time": t[sl],

@@ -20,8 +20,8 @@ from pathlib import Path
 from typing import NamedTuple
 
 import numpy as np
-import xarray as xr
 
+from seakeep import lazy
 from seakeep.errors import LogFileError, SeakeepWarning
 from seakeep.sim.recorders.base import CHANNELS, RunHeader
 from seakeep.sim.recorders.mcap import TOPICS, message_field
@@ -29,6 +29,8 @@ from seakeep.sim.recorders.rerun import RerunRecorder
 from seakeep.sim.simulate import simulate
 from seakeep.sim.vessel import default_vessel
 from seakeep.sim.waves import Sea, realize
+
+xr = lazy.module("xarray")
 
 __all__ = ["read_log", "rebuild", "rebuild_sea", "resimulate", "to_rerun", "RebuiltRun", "Resimulation"]
 

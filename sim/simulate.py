@@ -3,7 +3,7 @@
 
 Both step the Cummins equation with :mod:`seakeep.sim.cummins`: closed loop through
 :class:`~seakeep.sim.Simulator`, open loop with the force known in advance
-(:func:`~seakeep.sim.forcing.force_series`, :func:`~seakeep.sim.cummins.run_forced`). The logging
+(:func:`~seakeep.sim.forcing.force_series`, :func:`~seakeep.sim.openloop.run_forced`). The logging
 side is :mod:`seakeep.sim.recording`.
 """
 
@@ -14,15 +14,18 @@ import warnings
 from dataclasses import dataclass
 
 import numpy as np
-import xarray as xr
 
+from seakeep import lazy
 from seakeep.errors import InputError
 from seakeep.sim.comfort import comfort_summary
-from seakeep.sim.cummins import CumminsStep, run_forced
+from seakeep.sim.cummins import CumminsStep, discretise
 from seakeep.sim.forcing import WaveForcing, force_series, wave_forcing
-from seakeep.sim.integrate import Simulator, discretise
+from seakeep.sim.integrate import Simulator
+from seakeep.sim.openloop import run_forced
 from seakeep.sim.recording import RunColumns, RunLog, default_points, point_vertical, run_attrs
 from seakeep.sim.waves import WaveRealization, realize
+
+xr = lazy.module("xarray")
 
 __all__ = ["simulate", "simulate_many", "point_vertical", "OpenLoopRun"]
 
@@ -53,7 +56,7 @@ def open_loop(
     """R runs from rest, open loop (actuators at rest), on the time grid ``t`` (T,): the force
     of the stacked ``forcing`` (R, N, n) by :func:`~seakeep.sim.forcing.force_series` (with the
     elevation when ``elevation`` (R, N) gives the components' a e^{iφ}), the recursion by
-    :func:`~seakeep.sim.cummins.run_forced`."""
+    :func:`~seakeep.sim.openloop.run_forced`."""
     series = force_series(forcing, t, elevation=elevation)
     bar = _bar(progress, t.size)
     try:
@@ -113,20 +116,31 @@ def _closed_loop(sim, controller, cols: RunColumns, log: RunLog, progress) -> No
         log.write(cols, done, filled)
 
 
-def _run(sim, controller, cols, log, progress) -> None:
-    """The run into ``cols``: open loop (the forcing known in advance, one matrix–vector product a
-    step) or closed loop through the step API."""
+def _run(sim, controller, cols, log, progress):
+    """The run into ``cols``: open loop (the forcing known in advance, the recursion in blocks)
+    or closed loop through the step API. Returns the open loop's elevation at the origin (from
+    the same block products as the force), or None."""
     if controller is not None:
         _closed_loop(sim, controller, cols, log, progress)
-        return
-    run = open_loop(sim.kernel, WaveForcing.stack([sim.forcing]), cols.time, progress=progress)
+        return None
+    rz = sim.realization
+    amps = None if rz is None else rz.complex_amplitudes()[None]
+    run = open_loop(
+        sim.kernel, WaveForcing.stack([sim.forcing]), cols.time, elevation=amps, progress=progress
+    )
     cols.position[:], cols.velocity[:], cols.acceleration[:] = (
         run.position[0],
         run.velocity[0],
         run.acceleration[0],
     )
     cols.force[:] = run.force[0]
-    log.write(cols, 0, cols.time.size)
+    log.write(cols, 0, cols.time.size, eta=run.elevation[0])
+    return run.elevation[0]
+
+
+def _elevation(realization, t) -> np.ndarray:
+    """The elevation at the origin on the times ``t`` (zero in calm water)."""
+    return realization.elevation(t) if realization is not None else np.zeros(t.size)
 
 
 def _dataset(cols: RunColumns, eta, vacc, comfort, vessel, points, names, attrs) -> xr.Dataset:
@@ -254,11 +268,9 @@ def simulate(
         notes=notes,
     )
     try:
-        _run(sim, controller, cols, log, progress)
-        if log.eta is not None:  # computed block by block for the sinks
-            eta = log.eta
-        else:
-            eta = realization.elevation(cols.time) if realization is not None else np.zeros(nt)
+        eta = _run(sim, controller, cols, log, progress)
+        if eta is None:  # closed loop: computed block by block for the sinks, or now
+            eta = log.eta if log.eta is not None else _elevation(realization, cols.time)
         vacc = log.vertical(cols.acceleration)
         comfort = comfort_summary(vacc, dt)
         log.finish(comfort.as_dict())

@@ -15,16 +15,18 @@ import warnings
 from dataclasses import dataclass, field, replace
 
 import numpy as np
-import xarray as xr
-from scipy.interpolate import RegularGridInterpolator
 
+from seakeep import lazy
 from seakeep.conventions import dof_indices, encounter_frequency
 from seakeep.errors import InputError, SeakeepWarning, check_option
 from seakeep.hydro import Hull, MassProperties, default_mass_properties
 from seakeep.retardation import RadiationModel
 from seakeep.sim.actuators import default_trim_tabs
+from seakeep.sim.cummins import continuous_system
 from seakeep.sim.hydrocache import FrequencyGrid, cache_dir, hydro_and_fit
-from seakeep.sim.integrate import continuous_system
+
+xr = lazy.module("xarray")
+interpolate = lazy.module("scipy.interpolate")
 
 __all__ = ["VesselModel", "default_vessel", "cache_dir"]
 
@@ -250,7 +252,7 @@ class VesselModel:
         out = np.zeros((wq.size, vals.shape[2]), complex)
         for k in range(vals.shape[2]):
             for part, f in ((1.0, np.real), (1j, np.imag)):
-                itp = RegularGridInterpolator((ww, bb), f(vals[:, :, k]), bounds_error=True)
+                itp = interpolate.RegularGridInterpolator((ww, bb), f(vals[:, :, k]), bounds_error=True)
                 out[:, k] += part * itp(np.stack([wq, bq], axis=1))
         return out
 

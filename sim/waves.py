@@ -29,10 +29,12 @@ import warnings
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.integrate import trapezoid
 
+from seakeep import lazy
 from seakeep.conventions import wavenumber
 from seakeep.errors import InputError, SeakeepWarning
+
+integrate = lazy.module("scipy.integrate")
 
 __all__ = ["Sea", "WaveRealization", "pierson_moskowitz", "jonswap", "spreading", "realize"]
 
@@ -74,7 +76,9 @@ def _jonswap_norm(gamma: float) -> float:
     once per γ on a grid of ω/ω_p."""
     grid = np.linspace(0.2, 30.0, 60000)
     pm = pierson_moskowitz(grid, hs=1.0, tp=2 * math.pi)
-    return float(trapezoid(pm * _jonswap_shape(grid, 1.0, gamma), grid) / trapezoid(pm, grid))
+    return float(
+        integrate.trapezoid(pm * _jonswap_shape(grid, 1.0, gamma), grid) / integrate.trapezoid(pm, grid)
+    )
 
 
 @functools.lru_cache(maxsize=64)
@@ -356,7 +360,10 @@ def _band(sea, wq) -> tuple:
     if (a, b) != (lo, hi):
         grid = np.linspace(lo, hi, 4000)
         s = sea.spectrum(grid)
-        lost = 1 - float(trapezoid(np.where((grid >= a) & (grid <= b), s, 0.0), grid) / trapezoid(s, grid))
+        lost = 1 - float(
+            integrate.trapezoid(np.where((grid >= a) & (grid <= b), s, 0.0), grid)
+            / integrate.trapezoid(s, grid)
+        )
         if lost > 0.01:
             warnings.warn(
                 f"{lost:.1%} of the sea's variance lies outside the vessel's excitation data "
@@ -380,7 +387,7 @@ def _heading_range(sea, bb) -> tuple:
     d = spreading(th, s=sea.spreading)
     rel = np.angle(np.exp(1j * (np.array(drange) - sea.direction)))
     inside = (th >= rel.min()) & (th <= rel.max())
-    lost_d = 1 - float(trapezoid(np.where(inside, d, 0.0), th))
+    lost_d = 1 - float(integrate.trapezoid(np.where(inside, d, 0.0), th))
     if lost_d > 0.01:
         warnings.warn(
             f"{lost_d:.1%} of the spreading lies outside the vessel's headings "

@@ -11,10 +11,12 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.integrate import simpson
 
+from seakeep import lazy
 from seakeep.arrays import readonly
 from seakeep.errors import InputError
+
+integrate = lazy.module("scipy.integrate")
 
 __all__ = ["WettedHull", "volume_integrals", "waterplane_integrals", "main_particulars"]
 
@@ -77,7 +79,7 @@ class WettedHull:
 
 
 def _integrate(f: np.ndarray, x: np.ndarray) -> float:
-    return float(simpson(f, x=x))
+    return float(integrate.simpson(f, x=x))
 
 
 def volume_integrals(w: WettedHull):

@@ -32,10 +32,12 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.linalg as sla
 
+from seakeep import lazy
 from seakeep.errors import InputError
 from seakeep.hydro.section2d.panels import angle_gradient, ln_integral
+
+linalg = lazy.module("scipy.linalg")
 
 __all__ = ["CrossSection", "ThinSection", "far_field_flux_integral"]
 
@@ -154,7 +156,7 @@ class CrossSection:
         # closure: flux of the last free-surface panel = the dipole's, q = -A / y^p
         mat[m, m - 1] = 1.0
         mat[m, m] = 1.0 / my[m - 1] ** p
-        lu = sla.lu_factor(mat)
+        lu = linalg.lu_factor(mat)
         nyv = (ez - az) / ln
         nzv = -(ey - ay) / ln
         return cls(
@@ -205,7 +207,7 @@ class CrossSection:
         if extra is not None:
             rhs = rhs + extra
         rhs = np.concatenate([rhs, np.zeros((1,) + rhs.shape[1:], dtype=rhs.dtype)], axis=0)
-        x = sla.lu_solve(self._lu, rhs)
+        x = linalg.lu_solve(self._lu, rhs)
         return x[:nb], -x[nb:-1], x[-1]
 
     def influence(self, py, pz):
@@ -367,7 +369,7 @@ class ThinSection:
             fs_length=np.diff(fy),
             wake_z=mz[pw],
             b=b,
-            _lu=sla.lu_factor(mat),
+            _lu=linalg.lu_factor(mat),
             _known_fs=known_fs,
             _known_wake=known_wake,
             _flux=flux,
@@ -380,5 +382,5 @@ class ThinSection:
         rhs = self._flux @ body_flux + self._known_fs @ fs_potential
         if self.wake_z.size:
             rhs = rhs + self._known_wake @ wake_potential
-        x = sla.lu_solve(self._lu, rhs)
+        x = linalg.lu_solve(self._lu, rhs)
         return x[:nb], -x[nb:-1]

@@ -16,12 +16,14 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.interpolate import PchipInterpolator
 
+from seakeep import lazy
 from seakeep.arrays import readonly
 from seakeep.errors import InputError
 from seakeep.hydro.geometry import WettedHull
 from seakeep.hydro.geometry.section import resample_contour
+
+interpolate = lazy.module("scipy.interpolate")
 
 __all__ = [
     "STEADY_CORNER_GRADING",
@@ -111,8 +113,8 @@ class MarchGeometry:
         (n_body + 1,) nodes of the foremost section with breadth (they size the first surface panel).
     """
 
-    y: PchipInterpolator
-    z: PchipInterpolator
+    y: interpolate.PchipInterpolator
+    z: interpolate.PchipInterpolator
     x_start: float
     x_end: float
     beam: float
@@ -168,8 +170,8 @@ def march_geometry(
             ends[key] = j
     use = sorted(idx + [j for j in ends.values() if j is not None])
     xv = x_st[use]
-    py = PchipInterpolator(xv, ys[use], axis=0)
-    pz = PchipInterpolator(xv, zs[use], axis=0)
+    py = interpolate.PchipInterpolator(xv, ys[use], axis=0)
+    pz = interpolate.PchipInterpolator(xv, zs[use], axis=0)
     x_start, x_end = xv[-1], xv[0]
     if ends["fwd"] is not None:
         x_start = xv[-1] - end_fraction * (xv[-1] - xv[-2])
@@ -194,7 +196,7 @@ class ThinGeometry:
     """A zero-thickness hull as the march sees it: the draft T(x) [m] as a PCHIP interpolator,
     the marching span x_start > x_end [m] and the largest draft [m]."""
 
-    draft: PchipInterpolator
+    draft: interpolate.PchipInterpolator
     x_start: float
     x_end: float
     max_draft: float
@@ -214,7 +216,7 @@ def thin_geometry(wet: WettedHull) -> ThinGeometry | None:
         raise InputError("a zero-thickness hull needs at least two neighbouring stations with draft.")
     draft = np.array([secs[i].draft for i in idx])
     return ThinGeometry(
-        draft=PchipInterpolator(x[idx], draft),
+        draft=interpolate.PchipInterpolator(x[idx], draft),
         x_start=float(x[idx[-1]]),
         x_end=float(x[idx[0]]),
         max_draft=float(draft.max()),

@@ -12,8 +12,8 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.integrate import simpson
 
+from seakeep import lazy
 from seakeep.errors import InputError, check_option
 from seakeep.hydro.geometry import Hull
 from seakeep.hydro.twofive.cross import CrossSection
@@ -29,6 +29,8 @@ from seakeep.hydro.twofive.grid import (
 )
 from seakeep.hydro.twofive.moving_body import ContourMotion, potential_rate
 from seakeep.hydro.twofive.validity import froude_validity
+
+integrate = lazy.module("scipy.integrate")
 
 __all__ = ["SteadyFlow", "solve_steady"]
 
@@ -322,17 +324,17 @@ class _SteadyMarch:
         return SteadyFlow(
             theory=theory,
             forward_speed=u,
-            wave_resistance=float(simpson(rx[order], x=xo)),
+            wave_resistance=float(integrate.simpson(rx[order], x=xo)),
             wave_profile=(xo, zeta_wl_all[order]),
             vertical_force_per_length=(xo, f3o),
-            vertical_force=float(simpson(f3o, x=xo)),
-            pitch_moment=float(simpson(-xo * f3o, x=xo)),
+            vertical_force=float(integrate.simpson(f3o, x=xo)),
+            pitch_moment=float(integrate.simpson(-xo * f3o, x=xo)),
             surface_y=self.grid.mid,
             surface_elevation=self.zeta[order],
             x=xo,
             transom_resistance=transom_resistance,
-            quadratic_resistance=float(simpson(rq[order], x=xo)),
-            waterline_energy=float(simpson(rwl[order], x=xo)),
+            quadratic_resistance=float(integrate.simpson(rq[order], x=xo)),
+            waterline_energy=float(integrate.simpson(rwl[order], x=xo)),
             wake_energy=float(self.wake),
             heave=heave,
             pitch=pitch,

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 import math
+import time
 from pathlib import Path
 
 import numpy as np
@@ -198,6 +199,13 @@ def _simulation_stage(out):
     )
     run.to_netcdf(out / "demo.nc")
     print_summary(run)
+    t0 = time.perf_counter()
+    simulate(vessel, sea, duration=600.0, dt=0.05, seed=1)
+    wall = time.perf_counter() - t0
+    print(
+        f"  the same 10 minutes without logs: {wall * 1e3:.0f} ms ({600.0 / wall:.0f}x real time; the "
+        "forcing and the recursion in blocks of matrix products, bench/sim.py)"
+    )
     print(
         f"wrote {out / 'demo.nc'}, {out / 'demo.mcap'} (Foxglove, or: seakeep replay {out / 'demo.mcap'}) "
         f"and {out / 'demo.rrd'} (open with: rerun {out / 'demo.rrd'})"
@@ -213,14 +221,16 @@ def _ride_control_stage(vessel, sea) -> None:
     )
     print(
         f"{'controller':<10} {'MSI passenger [%]':>18} {'RMS a passenger [m/s^2]':>24} "
-        f"{'RMS a bow [m/s^2]':>18} {'tab use [deg]':>14}"
+        f"{'RMS a bow [m/s^2]':>18} {'tab use [deg]':>14} {'wall [s]':>9}"
     )
     base = None
     pts = {"passenger": (10.0, 0.0), "bow": (16.0, 0.0)}
     for ctl in (Passive(vessel), LQR(vessel), MPC(vessel, horizon=30)):
+        t0 = time.perf_counter()
         run = simulate(
             vessel, sea, duration=600.0, dt=0.05, seed=1, controller=ctl.for_simulate(), points=pts
         )
+        wall = time.perf_counter() - t0
         m = float(run["msi"].sel(point="passenger"))
         base = m if base is None else base
         acc = run["vertical_acceleration"].values[1200:]
@@ -228,5 +238,5 @@ def _ride_control_stage(vessel, sea) -> None:
         rel = "" if ctl.name == "passive" else f"  ({(m / base - 1) * 100:+.1f} %)"
         print(
             f"{ctl.name:<10} {m:>18.2f} {np.sqrt((acc[:, 0] ** 2).mean()):>24.3f} "
-            f"{np.sqrt((acc[:, 1] ** 2).mean()):>18.3f} {use:>14.2f}{rel}"
+            f"{np.sqrt((acc[:, 1] ** 2).mean()):>18.3f} {use:>14.2f} {wall:>9.2f}{rel}"
         )

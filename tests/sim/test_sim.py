@@ -14,7 +14,7 @@ from scipy.signal import welch
 
 from seakeep.hydro import rao as hydro_rao
 from seakeep.sim import Sea, Simulator, default_vessel, jonswap, pierson_moskowitz, simulate, spreading
-from seakeep.sim.integrate import discretise
+from seakeep.sim.cummins import discretise
 
 L, G = 40.0, 9.81
 U = 0.57 * math.sqrt(G * L)
