@@ -5,8 +5,8 @@ states and time; all share the vessel's exact discretisation. One step of all co
 
 1. the waves: the phasors e^{iω_e t} (N, C) rotated by e^{iω_e dt} (one complex product, no
    exponential; recomputed exactly every :data:`REFRESH_STEPS` steps so that rounding cannot
-   grow), the force Re Σ_j e_j X_j (N, n) by one real contraction — for one copy folded into
-   the matrix of step 3 (its rows (Re X, −Im X) times those of the wave force);
+   grow), the force Re Σ_j e_j X_j (N, n) by one real contraction of (Re e, Im e) with
+   (Re X, −Im X);
 2. the servos: deflections toward the commands with lag, rate and deflection limits
    (:class:`~seakeep.sim.actuators.ServoBank`; plain floats for one copy), written straight
    into the inputs of step 3;
@@ -44,17 +44,16 @@ __all__ = ["BatchSimulator", "REFRESH_STEPS"]
 REFRESH_STEPS = 1000
 
 
-def _layout(o: int, ns: int, nd: int, p: int, n_points: int) -> SimpleNamespace:
-    """Where things lie in a copy's row of inputs (after ``o`` phasor floats) and of outputs."""
-    w = ns + 2 * nd + 2 * p  # the inputs after the phasors; the outputs' first w are the next ones
+def _layout(ns: int, nd: int, p: int, n_points: int) -> SimpleNamespace:
+    """Where things lie in a copy's row of inputs and of outputs."""
+    w = ns + 2 * nd + 2 * p  # the inputs; the outputs' first w are the next step's
     return SimpleNamespace(
-        o=o,
         width=w,
-        z=slice(o, o + ns),
-        force=slice(o + ns, o + ns + nd),
-        wave=slice(o + ns + nd, o + ns + 2 * nd),
-        u=slice(o + ns + 2 * nd, o + ns + 2 * nd + p),
-        u_next=slice(o + ns + 2 * nd + p, o + w),
+        z=slice(0, ns),
+        force=slice(ns, ns + nd),
+        wave=slice(ns + nd, ns + 2 * nd),
+        u=slice(ns + 2 * nd, ns + 2 * nd + p),
+        u_next=slice(ns + 2 * nd + p, w),
         out_position=slice(0, nd),
         out_velocity=slice(nd, 2 * nd),
         out_force=slice(ns, ns + nd),
@@ -126,27 +125,29 @@ class BatchSimulator:
         self._arms = (
             np.zeros((nd, 0)) if point_arms is None else np.asarray(point_arms, float).reshape(nd, -1)
         )
-        self._base = _step_matrix(self.kernel.fused(gain), ns=ns, nd=nd, p=gain.shape[0], arms=self._arms)
+        self._matrix = _step_matrix(self.kernel.fused(gain), ns=ns, nd=nd, p=gain.shape[0], arms=self._arms)
         self._servo = self.actuators.servo_bank(self._dt)
         self._servo_floats = None if self._servo is None else self._servo.as_floats()
-        self._fold = self.n == 1  # one copy: its wave amplitudes go into the matrix
-        self.layout = _layout(2 * self._c if self._fold else 0, ns, nd, gain.shape[0], self._arms.shape[1])
+        self._one = self.n == 1  # one copy: plain floats where they are faster
+        self.layout = _layout(ns, nd, gain.shape[0], self._arms.shape[1])
         lay = self.layout
-        self._buf = np.zeros((self.n, lay.o + lay.width))
+        self._buf = np.zeros((self.n, lay.width))
         self._row = self._buf[0]
         self._y = np.zeros((self.n, nd, 2 * self._c))  # the amplitudes as (Re X, −Im X) rows
         self._we = np.zeros((self.n, self._c))
         self._rot = np.ones((self.n, self._c), complex)
-        self._e = self._buf[:, : lay.o].view(complex) if self._fold else np.ones((self.n, self._c), complex)
-        self._matrix = self._base
-        self._out = np.zeros((self.n, self._base.shape[1]))
+        self._y1 = np.zeros((2 * self._c, nd))  # copy 0's (Re X, −Im X) as columns
+        self._e = np.ones((self.n, self._c), complex)
+        # one copy: views of its phasors' (Re e, Im e) and of its slots, written in place
+        self._e0, self._wave0 = self._e[0].view(float), self._row[lay.wave]
+        self._u0, self._u0_next = self._row[lay.u], self._row[lay.u_next]
+        self._out = np.zeros((self.n, self._matrix.shape[1]))
         self._t0, self._k = np.zeros(self.n), np.zeros(self.n, np.int64)  # t = t₀ + k dt
         self._k_one = 0  # one copy: its step count as a Python int
         self._no_copy = np.zeros(self.n, bool)
         self._no_copy.flags.writeable = False
         self.act = self._buf[:, lay.u] if self._linear else np.zeros((self.n, m))
         self._since = 0
-        self._fold_waves()
         self.reset(np.arange(self.n))
 
     # -- waves ---------------------------------------------------------------------------------
@@ -163,27 +164,24 @@ class BatchSimulator:
         self._we[i] = w.omega if w.n_components else 0.0
         self._rot[i] = np.exp(1j * self._we[i] * self._dt)
         self._e[i] = np.exp(1j * self._we[i] * self.time_of(i))
-        self._fold_waves()
-
-    def _fold_waves(self) -> None:
-        """One copy: the matrix with the rows of its phasors' (Re e, Im e) in front."""
-        if self._fold:
-            wave = slice(self.layout.wave.start - self.layout.o, self.layout.wave.stop - self.layout.o)
-            self._matrix = np.ascontiguousarray(np.vstack([self._y[0].T @ self._base[wave], self._base]))
+        if i == 0:
+            self._y1 = np.ascontiguousarray(self._y[0].T)
 
     def wave_force(self, idx=slice(None)) -> np.ndarray:
         """The wave force (len(idx), n) of copies ``idx`` at their present phasors."""
         return np.einsum("rk,rdk->rd", np.ascontiguousarray(self._e[idx]).view(float), self._y[idx])
 
     def _advance_waves(self) -> None:
-        """The phasors at t + dt; the wave force there into the F_w slots (unless folded)."""
+        """The phasors at t + dt; the wave force there into the F_w slots."""
         self._since += 1
         if self._since >= REFRESH_STEPS:
             self._since = 0
             np.exp(1j * self._we * (self.time[:, None] + self._dt), out=self._e)
         else:
             np.multiply(self._e, self._rot, out=self._e)
-        if not self._fold:
+        if self._one:
+            np.dot(self._e0, self._y1, out=self._wave0)
+        else:
             self._buf[:, self.layout.wave] = np.einsum("rk,rdk->rd", self._e.view(float), self._y)
 
     # -- reset and step ----------------------------------------------------------------------
@@ -193,11 +191,11 @@ class BatchSimulator:
         idx = np.flatnonzero(np.asarray(idx)) if np.asarray(idx).dtype == bool else np.asarray(idx, int)
         lay = self.layout
         self._t0[idx], self._k[idx] = float(time), 0
-        if self._fold:
+        if self._one:
             self._k_one = 0
         self._e[idx] = np.exp(1j * self._we[idx] * float(time))
         act = np.broadcast_to(self.actuators.initial(), (idx.size, self.act.shape[1]))
-        self._buf[idx, lay.o :] = 0.0
+        self._buf[idx] = 0.0
         self.act[idx] = act
         self._buf[idx, lay.u] = act if self._linear else self.actuators.force(act)
         self._buf[idx, lay.force] = self.wave_force(idx) + self.actuators.force(act)
@@ -207,7 +205,7 @@ class BatchSimulator:
         """The outputs of copies ``idx`` from their inputs (after a reset or a state set by hand)."""
         lay = self.layout
         self._out = self._out.copy()  # the last step's outputs stay as they were handed out
-        self._out[idx, : lay.width] = self._buf[idx, lay.o :]
+        self._out[idx, : lay.width] = self._buf[idx]
         acc = self.kernel.acceleration(self._buf[idx, lay.z], self._buf[idx, lay.force])
         self._out[idx, lay.out_acceleration] = acc
         self._out[idx, lay.out_points] = acc @ self._arms
@@ -230,9 +228,9 @@ class BatchSimulator:
         if self._servo is None:  # actuators with their own advance: the general path
             self.act[:] = self.actuators.advance(self.act, commands, self._dt)
             self._buf[:, u_next] = self.act if self._linear else self.actuators.force(self.act)
-        elif self._fold:
-            now = self._row[u].tolist()
-            self._row[u_next] = self._servo_floats.advance(now, now if commands is None else commands)
+        elif self._one:
+            now = self._u0.tolist()
+            self._u0_next[:] = self._servo_floats.advance(now, now if commands is None else commands)
         else:
             hold = self._buf[:, u]
             self._buf[:, u_next] = self._servo.advance(hold, hold if commands is None else commands)
@@ -244,7 +242,7 @@ class BatchSimulator:
         A copy whose state turns non-finite raises :class:`ComputationError` (``on_divergence=
         "raise"``: no copy advances), or is left where it was and flagged (``"freeze"``: the
         others advance). Returns the (N,) mask of the copies that diverged."""
-        if self._fold:
+        if self._one:
             return self._step_one(commands, on_divergence)
         cmd = None if commands is None else np.asarray(commands, float).reshape(self.n, -1)
         act0 = None if self._linear else self.act.copy()
@@ -258,12 +256,12 @@ class BatchSimulator:
             return self._diverged(out, ~fine, act0, on_divergence)
         self._out = out
         self._k += 1
-        self._buf[:, self.layout.o :] = out[:, : self.layout.width]
+        self._buf[:] = out[:, : self.layout.width]
         return ~fine
 
     def _step_one(self, commands, on_divergence):
-        """:meth:`step` of one copy: its phasors in the row of inputs, the servos in plain
-        floats; ``commands`` may be a list of floats."""
+        """:meth:`step` of one copy, the servos in plain floats; ``commands`` may be a list of
+        floats."""
         act0 = None if self._linear else self.act.copy()
         self._advance_waves()
         if self.act.shape[1]:
@@ -275,7 +273,7 @@ class BatchSimulator:
             return self._diverged(out, np.ones(1, bool), act0, on_divergence)
         self._out = out
         self._k_one += 1
-        self._row[self.layout.o :] = out[0, : self.layout.width]
+        self._row[:] = out[0, : self.layout.width]
         return self._no_copy
 
     def _diverged(self, out, bad, act0, on_divergence):
@@ -291,7 +289,7 @@ class BatchSimulator:
         out[bad] = self._out[bad]
         self._out = out
         self._k += good
-        self._buf[good, self.layout.o :] = out[good, : self.layout.width]
+        self._buf[good] = out[good, : self.layout.width]
         self._undo(bad, act0)
         return bad
 
@@ -310,13 +308,13 @@ class BatchSimulator:
     # -- state --------------------------------------------------------------------------------
     def time_of(self, i: int) -> float:
         """Copy ``i``'s time [s] as a float."""
-        k = self._k_one if self._fold else int(self._k[i])
+        k = self._k_one if self._one else int(self._k[i])
         return float(self._t0[i]) + k * self._dt
 
     @property
     def time(self) -> np.ndarray:
         """(N,) [s]: t₀ + k dt, each copy's start time and its steps since (a new array)."""
-        k = np.array([self._k_one]) if self._fold else self._k
+        k = np.array([self._k_one]) if self._one else self._k
         return self._t0 + k * self._dt
 
     @property

@@ -101,14 +101,46 @@ class ComfortSummary:
 
 def comfort_summary(vacc, dt: float) -> ComfortSummary:
     """MSI and MSDV per point (the columns of ``vacc`` (T, P)), leaving out the start-up
-    transient: the first tenth of the record, at most 60 s."""
-    nt = vacc.shape[0]
+    transient: the first tenth of the record, at most 60 s.
+
+    The same numbers as :func:`msi` and :func:`msdv` column by column, from one spectrum of all
+    columns: the mean removed for MSI only changes the zero-frequency bin, and MSDV² is the
+    Wf-weighted spectrum's energy by Parseval (no inverse transform)."""
+    vacc = np.asarray(vacc, float)
+    nt, n_points = vacc.shape
     skip = int(round(min(0.1 * (nt - 1) * dt, 60.0) / dt))
-    ok = nt - skip >= 8
-    return ComfortSummary(
-        msi=np.array([msi(vacc[skip:, j], dt) if ok else math.nan for j in range(vacc.shape[1])]),
-        msdv=np.array([msdv(vacc[skip:, j], dt) if ok else math.nan for j in range(vacc.shape[1])]),
-    )
+    a = vacc[skip:]
+    if a.shape[0] < 8:
+        nan = np.full(n_points, math.nan)
+        return ComfortSummary(msi=nan, msdv=nan.copy())
+    n = a.shape[0]
+    spec = np.fft.rfft(a, axis=0)
+    f = np.fft.rfftfreq(n, dt)
+    weight = np.full(f.size, 2.0)  # each bin stands for itself and its mirror …
+    weight[0] = 1.0
+    if n % 2 == 0:
+        weight[-1] = 1.0  # … but zero and, for even n, Nyquist
+    aw = spec * wf_response(f)[:, None]
+    aw[0] = aw[0].real  # irfft keeps only the real parts of these bins
+    if n % 2 == 0:
+        aw[-1] = aw[-1].real
+    msdv_ = np.sqrt(np.sum(weight[:, None] * np.abs(aw) ** 2, axis=0) / n * dt)
+    p = np.abs(spec[1:]) ** 2  # the mean removed: without the zero bin
+    w = 2 * math.pi * f[1:]
+    msi_ = np.array([_msi_of(a[:, j], w, p[:, j]) for j in range(n_points)])
+    return ComfortSummary(msi=msi_, msdv=msdv_)
+
+
+def _msi_of(a, w, p, *, g: float = G) -> float:
+    """:func:`msi` of the record ``a`` given its power ``p`` at the angular frequencies ``w``
+    (the zero bin left out)."""
+    mean_abs = float(np.mean(np.abs(a - a.mean())))
+    if mean_abs == 0.0 or not np.any(p > 0):
+        return 0.0
+    we = math.sqrt(float(np.sum(w**2 * p) / np.sum(p)))
+    mu = -0.819 + 2.32 * math.log10(we) ** 2
+    z = (math.log10(mean_abs / g) - mu) / 0.4
+    return float(100.0 * special.ndtr(z))
 
 
 def _wf_sections():
@@ -169,7 +201,15 @@ class WfFilter:
             a_big = a_new
         self.a, self.b, self.c, self.d = a_big, b_big[:, 0], c_big[0], float(d_big[0, 0])
         self._at = a_big.T
-        self.state = np.zeros((int(n), a_big.shape[0]))
+        self._state = np.zeros((int(n), a_big.shape[0]))
+        self._first = None  # the first signal's states as floats while step_one runs
+
+    @property
+    def state(self) -> np.ndarray:
+        """(n, 8) the filter states of the n signals."""
+        if self._first is not None:
+            self._state[0], self._first = self._first, None
+        return self._state
 
     def reset(self, mask=None) -> None:
         if mask is None:
@@ -180,19 +220,19 @@ class WfFilter:
     def step(self, a) -> np.ndarray:
         u = np.asarray(a, float).reshape(self.state.shape[0])
         y = self.state @ self.c + self.d * u
-        self.state = self.state @ self._at + u[:, None] * self.b
+        self._state = self.state @ self._at + u[:, None] * self.b
         return y
 
     def step_one(self, a: float) -> float:
         """:meth:`step` of the first signal only, ``a`` a float [m/s²] → a_w (a float): the four
         biquads one after the other in plain floats (the same states, (z₀, z₁) of each in turn)."""
-        w = self.state[0].tolist()
+        w = self._state[0].tolist() if self._first is None else self._first
         x, new = a, []
         for k, (b0, b1, b2, a1, a2) in enumerate(self._biquads):
             y = b0 * x + w[2 * k]
             new += (b1 * x - a1 * y + w[2 * k + 1], b2 * x - a2 * y)
             x = y
-        self.state[0] = new
+        self._first = new
         return x
 
 

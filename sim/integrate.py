@@ -11,12 +11,49 @@ hold) — the choice a digital ride-control system makes anyway.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+
 import numpy as np
 
 from seakeep.sim.batch import BatchSimulator
 from seakeep.sim.forcing import wave_forcing
 
-__all__ = ["Simulator"]
+__all__ = ["Simulator", "StepState"]
+
+#: the entries of a :class:`StepState`
+STATE_KEYS = ("time", "position", "velocity", "acceleration", "actuators", "force")
+
+
+class StepState(Mapping):
+    """The state after a step as a read-only mapping: ``time`` [s], ``position``, ``velocity``,
+    ``acceleration``, ``force`` (n,) and ``actuators`` (one array per actuator). Each entry is
+    taken from the step's outputs when it is read (a step costs nothing for the entries a
+    controller does not use); the arrays are views of outputs the simulator never writes again.
+    """
+
+    __slots__ = ("_sim", "_out", "_time")
+
+    def __init__(self, sim, out, time: float):
+        self._sim, self._out, self._time = sim, out, time
+
+    def __getitem__(self, key):
+        if key == "time":
+            return self._time
+        if key == "actuators":
+            return self._sim._actuators_of(self._out)
+        sl = self._sim.output_slices.get(key)
+        if sl is None:
+            raise KeyError(key)
+        return self._out[sl]
+
+    def __iter__(self):
+        return iter(STATE_KEYS)
+
+    def __len__(self) -> int:
+        return len(STATE_KEYS)
+
+    def __repr__(self) -> str:
+        return f"StepState({dict(self)!r})"
 
 
 class Simulator:
@@ -74,6 +111,14 @@ class Simulator:
         # the deflections in the step's outputs (a new array each step), or copied from the batch
         u0 = self._batch.layout.out_u.start
         self._out_act = [slice(s.start + u0, s.stop + u0) for s in self._act_slices]
+        lay = self._batch.layout
+        #: where ``position``, ``velocity``, ``acceleration`` and ``force`` lie in the step's outputs
+        self.output_slices = {
+            "position": lay.out_position,
+            "velocity": lay.out_velocity,
+            "acceleration": lay.out_acceleration,
+            "force": lay.out_force,
+        }
         self._m = m
         self.reset()
 
@@ -111,31 +156,17 @@ class Simulator:
         return self.actuators.split(self._batch.act[0])
 
     @property
-    def state(self) -> dict:
+    def state(self) -> StepState:
         """Time, position, velocity, acceleration (n,), actuator states and forces."""
-        out = self._batch.outputs[0].copy()
-        return self._state_of(out)
+        return StepState(self, self._batch.outputs[0].copy(), self._batch.time_of(0))
 
-    def _state_of(self, out) -> dict:
-        """The state dict of the step's outputs ``out`` (see ``BatchSimulator.layout``), as views
-        of arrays this simulator never writes again."""
-        lay = self._batch.layout
-        return {
-            "time": self._batch.time_of(0),
-            "position": out[lay.out_position],
-            "velocity": out[lay.out_velocity],
-            "acceleration": out[lay.out_acceleration],
-            "actuators": self._actuators_of(out),
-            "force": out[lay.out_force],
-        }
-
-    def step(self, commands=None) -> dict:
+    def step(self, commands=None) -> StepState:
         """Advance one step with the actuator ``commands`` (one array per actuator, each None to
         hold it; or the stacked inputs (m,); or None: all hold) and return the new state."""
         if commands is not None and self._m:
             commands = self._stacked(commands)
         self._batch.step(commands if self._m else None)
-        return self._state_of(self._batch.outputs[0])
+        return StepState(self, self._batch.outputs[0], self._batch.time_of(0))
 
     def _actuators_of(self, out) -> list:
         """The deflections, one array per actuator: views of the outputs ``out`` when they hold

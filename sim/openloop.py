@@ -16,7 +16,8 @@ recursion).
 A model whose Φ^j grows strongly before it decays (a non-normal Φ: the five-DOF model with its
 course keeping, ‖Φ^8‖ ≈ 6000) amplifies the rounding of Φ^B s_b; :meth:`BlockRecursion.of`
 checks the blocks against the step-by-step recursion on a probe force, and a model that misses
-:data:`PROBE_TOLERANCE` runs step by step (one (R, ns) × (ns, ns) product a step).
+:data:`PROBE_TOLERANCE` runs step by step (one (R, ns) × (ns, ns) product a step). The blocks
+and their probe are remembered for the last eight kernels (keyed by their matrices' bytes).
 """
 
 from __future__ import annotations
@@ -144,6 +145,20 @@ def stepwise(kernel: CumminsStep, force, bar=None) -> np.ndarray:
     return out.transpose(1, 0, 2)
 
 
+def _blocks_of(kernel: CumminsStep, size: int) -> BlockRecursion:
+    """:meth:`BlockRecursion.of`, remembered for the last few kernels (a run's set-up is then the
+    forcing alone when a vessel is run again at the same step)."""
+    key = (size, kernel.matrix.shape, kernel.matrix.tobytes(), kernel.acc_state.tobytes())
+    if key not in _BLOCKS:
+        if len(_BLOCKS) >= 8:
+            _BLOCKS.pop(next(iter(_BLOCKS)))
+        _BLOCKS[key] = BlockRecursion.of(kernel, size=size)
+    return _BLOCKS[key]
+
+
+_BLOCKS: dict = {}
+
+
 def run_forced(kernel: CumminsStep, force, *, bar=None) -> ForcedRun:
     """R runs from rest (z₀ = 0) under forces known in advance, ``force`` (R, T, n): in blocks
     (:class:`BlockRecursion`) when the model's probe passes, else step by step (see the module
@@ -151,7 +166,7 @@ def run_forced(kernel: CumminsStep, force, *, bar=None) -> ForcedRun:
     :class:`~seakeep.errors.ComputationError` when the states turn non-finite.
     """
     r, nt, n = force.shape
-    blocks = BlockRecursion.of(kernel, size=max(8, min(32, math.isqrt(nt))))
+    blocks = _blocks_of(kernel, max(8, min(32, math.isqrt(nt))))
     if blocks.deviation <= PROBE_TOLERANCE:
         out = blocks.outputs(force)
         if bar is not None:

@@ -126,3 +126,20 @@ def test_a_diverging_step_raises_and_leaves_the_state_as_it_was(vessels):
     assert sim.time == before[0]
     np.testing.assert_array_equal(sim.z, before[1])
     np.testing.assert_array_equal(sim.act_states[0], before[2])
+
+
+def test_comfort_summary_is_msi_and_msdv_column_by_column():
+    """The run's comfort measures from one shared spectrum equal msi() and msdv() of each column
+    (after the same start-up cut) to 1e-12, for odd and even record lengths."""
+    from seakeep.sim.comfort import comfort_summary, msdv, msi
+
+    rng = np.random.default_rng(0)
+    dt = 0.05
+    for nt in (12001, 12000):
+        t = np.arange(nt) * dt
+        a = np.sin(np.outer(t, [1.0, 0.7])) + 0.1 * rng.standard_normal((nt, 2))
+        got = comfort_summary(a, dt)
+        skip = int(round(min(0.1 * (nt - 1) * dt, 60.0) / dt))
+        for j in range(2):
+            assert got.msi[j] == pytest.approx(msi(a[skip:, j], dt), rel=1e-12)
+            assert got.msdv[j] == pytest.approx(msdv(a[skip:, j], dt), rel=1e-12)
