@@ -226,7 +226,8 @@ class BatchSimulator:
         ``commands`` (N, m) [rad] (one copy: also a list of floats), or None: hold."""
         u, u_next = self.layout.u, self.layout.u_next
         if self._servo is None:  # actuators with their own advance: the general path
-            self.act[:] = self.actuators.advance(self.act, commands, self._dt)
+            cmd = None if commands is None else np.asarray(commands, float).reshape(self.n, -1)
+            self.act[:] = self.actuators.advance(self.act, cmd, self._dt)
             self._buf[:, u_next] = self.act if self._linear else self.actuators.force(self.act)
         elif self._one:
             now = self._u0.tolist()

@@ -143,3 +143,67 @@ def test_comfort_summary_is_msi_and_msdv_column_by_column():
         for j in range(2):
             assert got.msi[j] == pytest.approx(msi(a[skip:, j], dt), rel=1e-12)
             assert got.msdv[j] == pytest.approx(msdv(a[skip:, j], dt), rel=1e-12)
+
+
+class _QuadraticFlap:
+    """A test actuator whose force is not linear in its input and which has no servo: the fused
+    step's general path (its force in the u slots, its own ``advance``)."""
+
+    n_inputs = 1
+    names = ("flap",)
+
+    def initial_state(self):
+        return np.zeros(1)
+
+    def advance(self, state, command, dt):
+        return np.array(state, float) if command is None else np.clip(np.asarray(command, float), -0.2, 0.2)
+
+    def force(self, state, *, forward_speed, dofs, rho):
+        lift = 2e5 * state[..., 0] * np.abs(state[..., 0])
+        return np.stack([lift, -12.0 * lift], axis=-1)
+
+
+def test_the_fused_step_is_the_unfused_recursion_for_a_nonlinear_actuator(vessels):
+    """A flap with lift ∝ δ|δ| and no servo, in a JONSWAP sea, three copies and one single
+    simulator: the fused step (force slots, the actuator's own advance) against the recursion
+    written out — z_{k+1} = Φz_k + Γ₀F_k + Γ₁(F_w(t_{k+1}) + f(δ_k)), F_{k+1} = F_w(t_{k+1}) +
+    f(δ_{k+1}) — with the force summed directly: positions, accelerations and forces to 1e-10."""
+    import dataclasses
+
+    v = dataclasses.replace(vessels["2.5d-linear"], actuators=(_QuadraticFlap(),))
+    rzs = [realize(v, Sea.jonswap(hs=2.0, tp=10.0), seed=s, n_components=60) for s in (1, 2, 3)]
+    many = batch.BatchSimulator(v, 0.05, 3, n_components=60)
+    assert many.actuators.gain is None  # the nonlinear path
+    for i, rz in enumerate(rzs):
+        many.set_waves(i, rz)
+    many.reset(np.arange(3))
+    one = Simulator(v, rzs[0], 0.05)
+    kernel = many.kernel
+    flap = v.actuators[0]
+    forcings = [wave_forcing(v, rz) for rz in rzs]
+
+    def f_act(d):
+        return flap.force(np.atleast_1d(d), forward_speed=v.forward_speed, dofs=v.dofs, rho=1025.0)
+
+    z = np.zeros((3, kernel.ns))
+    d = np.zeros(3)
+    f = np.array([force_at(w.amplitudes, w.omega, 0.0) + f_act(0.0) for w in forcings])
+    rng = np.random.default_rng(5)
+    for k in range(1, 400):
+        cmd = rng.uniform(-0.3, 0.3, size=3)
+        fw = np.array([force_at(w.amplitudes, w.omega, k * 0.05) for w in forcings])
+        d_new = np.clip(cmd, -0.2, 0.2)
+        z = np.array([kernel.step(z[i], f[i], fw[i] + f_act(d[i])) for i in range(3)])
+        f = fw + np.array([f_act(x) for x in d_new])
+        d = d_new
+        many.step(cmd[:, None])
+        st = one.step([np.array([cmd[0]])])
+        acc = kernel.acceleration(z, f)
+        for name, got, ref in (
+            ("position", many.position, z[:, : kernel.n]),
+            ("acceleration", many.acceleration, acc),
+            ("force", many.force, f),
+        ):
+            assert np.abs(got - ref).max() <= 1e-10 * np.abs(ref).max(), (name, k)
+        assert np.abs(st["position"] - z[0, : kernel.n]).max() <= 1e-10 * np.abs(z[0, : kernel.n]).max()
+        np.testing.assert_allclose(many.act[:, 0], d, rtol=0, atol=0)
