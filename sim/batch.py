@@ -126,11 +126,13 @@ class BatchSimulator:
             np.zeros((nd, 0)) if point_arms is None else np.asarray(point_arms, float).reshape(nd, -1)
         )
         self._matrix = _step_matrix(self.kernel.fused(gain), ns=ns, nd=nd, p=gain.shape[0], arms=self._arms)
-        self._servo = self.actuators.servo_bank(self._dt)
+        # the servos' bank when the u slots hold the deflections (else each actuator advances itself)
+        self._servo = self.actuators.servo_bank(self._dt) if self._linear else None
         self._servo_floats = None if self._servo is None else self._servo.as_floats()
         self._one = self.n == 1  # one copy: plain floats where they are faster
         self.layout = _layout(ns, nd, gain.shape[0], self._arms.shape[1])
         lay = self.layout
+        self._width = lay.width
         self._buf = np.zeros((self.n, lay.width))
         self._row = self._buf[0]
         self._y = np.zeros((self.n, nd, 2 * self._c))  # the amplitudes as (Re X, −Im X) rows
@@ -262,19 +264,31 @@ class BatchSimulator:
 
     def _step_one(self, commands, on_divergence):
         """:meth:`step` of one copy, the servos in plain floats; ``commands`` may be a list of
-        floats."""
+        floats. The waves and the servos of :meth:`_advance_waves` and :meth:`_advance_servos`
+        are written out here for one copy (this is the single env's and Simulator's step)."""
         act0 = None if self._linear else self.act.copy()
-        self._advance_waves()
-        if self.act.shape[1]:
-            if commands is not None and type(commands) is not list:
+        self._since += 1
+        if self._since >= REFRESH_STEPS:
+            self._since = 0
+            np.exp(1j * self._we * (self.time[:, None] + self._dt), out=self._e)
+        else:
+            np.multiply(self._e, self._rot, out=self._e)
+        np.dot(self._e0, self._y1, out=self._wave0)
+        if self._servo_floats is not None:
+            now = self._u0.tolist()
+            if commands is None:
+                commands = now
+            elif type(commands) is not list:
                 commands = np.asarray(commands, float).ravel().tolist()
+            self._u0_next[:] = self._servo_floats.advance(now, commands)
+        elif self.act.shape[1]:
             self._advance_servos(commands)
         out = self._buf @ self._matrix  # (no errstate: a diverging single run raises just below)
         if not math.isfinite(out[0, -1]):
             return self._diverged(out, np.ones(1, bool), act0, on_divergence)
         self._out = out
         self._k_one += 1
-        self._row[:] = out[0, : self.layout.width]
+        self._row[:] = out[0, : self._width]
         return self._no_copy
 
     def _diverged(self, out, bad, act0, on_divergence):

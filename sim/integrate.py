@@ -181,7 +181,10 @@ class Simulator:
         if not isinstance(commands, (list, tuple)):
             return np.asarray(commands, float).ravel().tolist()
         if len(commands) == 1 and commands[0] is not None:
-            return np.asarray(commands[0], float).ravel().tolist()
+            c = commands[0]
+            if type(c) is np.ndarray and c.dtype == np.float64 and c.shape == (self._m,):
+                return c.tolist()
+            return np.asarray(c, float).ravel().tolist()
         act = self._batch.act[0]
         return np.concatenate(
             [

@@ -146,8 +146,8 @@ def test_comfort_summary_is_msi_and_msdv_column_by_column():
 
 
 class _QuadraticFlap:
-    """A test actuator whose force is not linear in its input and which has no servo: the fused
-    step's general path (its force in the u slots, its own ``advance``)."""
+    """A test actuator whose force is not linear in its input, without a servo: the fused step's
+    general path (its force in the u slots, its own ``advance``)."""
 
     n_inputs = 1
     names = ("flap",)
@@ -156,21 +156,42 @@ class _QuadraticFlap:
         return np.zeros(1)
 
     def advance(self, state, command, dt):
-        return np.array(state, float) if command is None else np.clip(np.asarray(command, float), -0.2, 0.2)
+        return np.array(state, float) if command is None else self.next(state, command)
+
+    @staticmethod
+    def next(state, command):
+        return np.clip(np.asarray(command, float), -0.2, 0.2)
 
     def force(self, state, *, forward_speed, dofs, rho):
         lift = 2e5 * state[..., 0] * np.abs(state[..., 0])
         return np.stack([lift, -12.0 * lift], axis=-1)
 
 
-def test_the_fused_step_is_the_unfused_recursion_for_a_nonlinear_actuator(vessels):
-    """A flap with lift ∝ δ|δ| and no servo, in a JONSWAP sea, three copies and one single
-    simulator: the fused step (force slots, the actuator's own advance) against the recursion
+class _QuadraticServoFlap(_QuadraticFlap):
+    """The same flap moved by a servo (``servo(dt)``, as the trim tabs are): still the general
+    path, since the u slots hold its force."""
+
+    def servo(self, dt):
+        from seakeep.sim.actuators import Servo
+
+        return Servo(top=0.2, most=0.01, lag=0.5)
+
+    def advance(self, state, command, dt):
+        return np.array(state, float) if command is None else self.servo(dt).advance(state, command)
+
+    def next(self, state, command):
+        return self.servo(0.05).advance(state, command)
+
+
+@pytest.mark.parametrize("flap", [_QuadraticFlap(), _QuadraticServoFlap()], ids=["no servo", "servo"])
+def test_the_fused_step_is_the_unfused_recursion_for_a_nonlinear_actuator(vessels, flap):
+    """A flap with lift ∝ δ|δ|, with and without a servo, in a JONSWAP sea, three copies and one
+    single simulator: the fused step (force slots, the actuator's own advance) against the recursion
     written out — z_{k+1} = Φz_k + Γ₀F_k + Γ₁(F_w(t_{k+1}) + f(δ_k)), F_{k+1} = F_w(t_{k+1}) +
     f(δ_{k+1}) — with the force summed directly: positions, accelerations and forces to 1e-10."""
     import dataclasses
 
-    v = dataclasses.replace(vessels["2.5d-linear"], actuators=(_QuadraticFlap(),))
+    v = dataclasses.replace(vessels["2.5d-linear"], actuators=(flap,))
     rzs = [realize(v, Sea.jonswap(hs=2.0, tp=10.0), seed=s, n_components=60) for s in (1, 2, 3)]
     many = batch.BatchSimulator(v, 0.05, 3, n_components=60)
     assert many.actuators.gain is None  # the nonlinear path
@@ -179,7 +200,6 @@ def test_the_fused_step_is_the_unfused_recursion_for_a_nonlinear_actuator(vessel
     many.reset(np.arange(3))
     one = Simulator(v, rzs[0], 0.05)
     kernel = many.kernel
-    flap = v.actuators[0]
     forcings = [wave_forcing(v, rz) for rz in rzs]
 
     def f_act(d):
@@ -192,7 +212,7 @@ def test_the_fused_step_is_the_unfused_recursion_for_a_nonlinear_actuator(vessel
     for k in range(1, 400):
         cmd = rng.uniform(-0.3, 0.3, size=3)
         fw = np.array([force_at(w.amplitudes, w.omega, k * 0.05) for w in forcings])
-        d_new = np.clip(cmd, -0.2, 0.2)
+        d_new = np.array([flap.next(np.array([d[i]]), np.array([cmd[i]]))[0] for i in range(3)])
         z = np.array([kernel.step(z[i], f[i], fw[i] + f_act(d[i])) for i in range(3)])
         f = fw + np.array([f_act(x) for x in d_new])
         d = d_new
