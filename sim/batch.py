@@ -174,17 +174,15 @@ class BatchSimulator:
         return np.einsum("rk,rdk->rd", np.ascontiguousarray(self._e[idx]).view(float), self._y[idx])
 
     def _advance_waves(self) -> None:
-        """The phasors at t + dt; the wave force there into the F_w slots."""
+        """The phasors at t + dt; the wave force there into the F_w slots (N copies; one copy's
+        step writes this out for itself)."""
         self._since += 1
         if self._since >= REFRESH_STEPS:
             self._since = 0
             np.exp(1j * self._we * (self.time[:, None] + self._dt), out=self._e)
         else:
             np.multiply(self._e, self._rot, out=self._e)
-        if self._one:
-            np.dot(self._e0, self._y1, out=self._wave0)
-        else:
-            self._buf[:, self.layout.wave] = np.einsum("rk,rdk->rd", self._e.view(float), self._y)
+        self._buf[:, self.layout.wave] = np.einsum("rk,rdk->rd", self._e.view(float), self._y)
 
     # -- reset and step ----------------------------------------------------------------------
     def reset(self, idx, *, time: float = 0.0) -> None:
@@ -225,15 +223,13 @@ class BatchSimulator:
 
     def _advance_servos(self, commands) -> None:
         """The new deflections into the u⁺ slots (and ``act`` for a nonlinear actuator) from
-        ``commands`` (N, m) [rad] (one copy: also a list of floats), or None: hold."""
+        ``commands`` (N, m) [rad] (one copy: also a list of floats), or None: hold. (One copy's
+        step runs its servos in floats itself.)"""
         u, u_next = self.layout.u, self.layout.u_next
         if self._servo is None:  # actuators with their own advance: the general path
             cmd = None if commands is None else np.asarray(commands, float).reshape(self.n, -1)
             self.act[:] = self.actuators.advance(self.act, cmd, self._dt)
             self._buf[:, u_next] = self.act if self._linear else self.actuators.force(self.act)
-        elif self._one:
-            now = self._u0.tolist()
-            self._u0_next[:] = self._servo_floats.advance(now, now if commands is None else commands)
         else:
             hold = self._buf[:, u]
             self._buf[:, u_next] = self._servo.advance(hold, hold if commands is None else commands)

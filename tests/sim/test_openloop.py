@@ -227,3 +227,26 @@ def test_the_fused_step_is_the_unfused_recursion_for_a_nonlinear_actuator(vessel
             assert np.abs(got - ref).max() <= 1e-10 * np.abs(ref).max(), (name, k)
         assert np.abs(st["position"] - z[0, : kernel.n]).max() <= 1e-10 * np.abs(z[0, : kernel.n]).max()
         np.testing.assert_allclose(many.act[:, 0], d, rtol=0, atol=0)
+
+
+def test_rotated_phasors_stay_exact_through_their_refreshes(vessels):
+    """Two copies in their own seas, 2500 steps (two exact refreshes of the rotated phasors), one
+    copy reset at step 700: each copy's wave force in the step's slots equals the direct sum at its
+    own time to 1e-12 of its scale, at every step."""
+    v = vessels["2.5d-linear"]
+    rzs = [realize(v, Sea.jonswap(hs=2.0, tp=10.0), seed=s, n_components=80) for s in (7, 8)]
+    many = batch.BatchSimulator(v, 0.05, 2, n_components=80)
+    for i, rz in enumerate(rzs):
+        many.set_waves(i, rz)
+    many.reset(np.arange(2))
+    forcings = [wave_forcing(v, rz) for rz in rzs]
+    scale = max(np.abs(force_at(w.amplitudes, w.omega, np.arange(0, 200, 0.5))).max() for w in forcings)
+    assert 2500 > 2 * batch.REFRESH_STEPS
+    for k in range(2500):
+        if k == 700:
+            many.reset([1])
+        many.step()
+        t = many.time
+        for i, w in enumerate(forcings):
+            wave = many.wave_force([i])[0]
+            assert np.abs(wave - force_at(w.amplitudes, w.omega, t[i])).max() <= 1e-12 * scale, (i, k)
