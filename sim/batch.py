@@ -173,15 +173,18 @@ class BatchSimulator:
         """The wave force (len(idx), n) of copies ``idx`` at their present phasors."""
         return np.einsum("rk,rdk->rd", np.ascontiguousarray(self._e[idx]).view(float), self._y[idx])
 
-    def _advance_waves(self) -> None:
-        """The phasors at t + dt; the wave force there into the F_w slots (N copies; one copy's
-        step writes this out for itself)."""
+    def _rotate_phasors(self) -> None:
+        """The phasors at t + dt: rotated, or every :data:`REFRESH_STEPS` steps computed exactly."""
         self._since += 1
         if self._since >= REFRESH_STEPS:
             self._since = 0
             np.exp(1j * self._we * (self.time[:, None] + self._dt), out=self._e)
         else:
             np.multiply(self._e, self._rot, out=self._e)
+
+    def _advance_waves(self) -> None:
+        """The phasors at t + dt and the wave force there into the F_w slots (N copies)."""
+        self._rotate_phasors()
         self._buf[:, self.layout.wave] = np.einsum("rk,rdk->rd", self._e.view(float), self._y)
 
     # -- reset and step ----------------------------------------------------------------------
@@ -260,15 +263,10 @@ class BatchSimulator:
 
     def _step_one(self, commands, on_divergence):
         """:meth:`step` of one copy, the servos in plain floats; ``commands`` may be a list of
-        floats. The waves and the servos of :meth:`_advance_waves` and :meth:`_advance_servos`
+        floats. The wave force and the servos of :meth:`_advance_waves` and :meth:`_advance_servos`
         are written out here for one copy (this is the single env's and Simulator's step)."""
         act0 = None if self._linear else self.act.copy()
-        self._since += 1
-        if self._since >= REFRESH_STEPS:
-            self._since = 0
-            np.exp(1j * self._we * (self.time[:, None] + self._dt), out=self._e)
-        else:
-            np.multiply(self._e, self._rot, out=self._e)
+        self._rotate_phasors()
         np.dot(self._e0, self._y1, out=self._wave0)
         if self._servo_floats is not None:
             now = self._u0.tolist()
