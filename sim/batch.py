@@ -118,8 +118,6 @@ class BatchSimulator:
         self.n, self._dt, self._c = int(n), float(dt), int(n_components)
         nd, ns, m = len(vessel.dofs), self.kernel.ns, self.actuators.n_inputs
         self._linear = self.actuators.gain is not None or m == 0
-        #: the u slots hold the deflections themselves (their force is linear in them)
-        self.deflections_in_outputs = self._linear
         # what the u slots hold: the deflections (F = u G) or, for a nonlinear actuator, its force
         gain = (self.actuators.gain if m else np.zeros((0, nd))) if self._linear else np.eye(nd)
         self._arms = (
@@ -352,6 +350,12 @@ class BatchSimulator:
     def point_acceleration(self):
         """The vertical accelerations (N, P) at the points of ``point_arms``."""
         return self._out[:, self.layout.out_points]
+
+    @property
+    def deflections_in_outputs(self) -> bool:
+        """Whether the u slots (and so the outputs) hold the deflections themselves — the
+        actuators' force is linear in them — rather than the actuators' force."""
+        return self._linear
 
     @property
     def outputs(self):

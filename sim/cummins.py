@@ -132,7 +132,8 @@ class CumminsStep:
 
     def step(self, z, f0, f1) -> np.ndarray:
         """z_{k+1} of z_k (..., ns) with the force F_k (..., n) at the step's start and F_{k+1} at
-        its end: one matrix product."""
+        its end: the recursion as written, one matrix product (the runs use :meth:`fused`; the
+        tests check it against this)."""
         return np.concatenate((z, f0, f1), axis=-1) @ self.matrix
 
     def fused(self, gain) -> np.ndarray:
