@@ -16,8 +16,11 @@ Hierarchy
     │   ├── DimensionError                  wrong shape or length ("expected X, got Y")
     │   ├── UnknownOptionError              an option string outside the allowed set
     │   ├── HullGeometryError               invalid hull geometry (names station and point)
-    │   └── HullFileError                   unreadable or malformed hull offsets file
+    │   ├── HullFileError                   unreadable or malformed hull offsets file
+    │   ├── LogFileError                    a run log that is not MCAP or not a seakeep run
+    │   └── UnstableModelError              a vessel model whose free motions grow
     └── ComputationError (RuntimeError)     a numerical method failed (did not converge, ...)
+        └── DivergenceError                 a run whose motions left physical bounds
 
     SeakeepWarning (UserWarning)
     ├── MassBalanceWarning                  mass and displacement (or LCG and LCB) disagree
@@ -37,6 +40,8 @@ __all__ = [
     "HullGeometryError",
     "HullFileError",
     "ComputationError",
+    "UnstableModelError",
+    "DivergenceError",
     "SeakeepWarning",
     "MassBalanceWarning",
     "ValidityWarning",
@@ -73,8 +78,16 @@ class LogFileError(InputError):
     to their last complete chunk, with a warning, not refused)."""
 
 
+class UnstableModelError(InputError):
+    """A vessel model whose free motions grow (refused by a simulation unless allowed)."""
+
+
 class ComputationError(SeakeepError, RuntimeError):
     """A numerical method failed on valid input (no convergence, singular system, ...)."""
+
+
+class DivergenceError(ComputationError):
+    """A simulation whose motions left physical bounds (the message names the DOF and time)."""
 
 
 class SeakeepWarning(UserWarning):

@@ -39,11 +39,13 @@ PROBE_TOLERANCE = 1e-12
 
 @dataclass(frozen=True)
 class ForcedRun:
-    """Position, velocity and acceleration (R, T, n) of R runs from rest."""
+    """Position, velocity and acceleration (R, T, n) of R runs, and their last state ``state``
+    (R, ns) (z at the last sample; None when the blocks do not end there, see :func:`run_forced`)."""
 
     position: np.ndarray
     velocity: np.ndarray
     acceleration: np.ndarray
+    state: np.ndarray | None = None
 
 
 @dataclass(frozen=True)
@@ -104,11 +106,13 @@ class BlockRecursion:
         )
         probe = np.random.default_rng(0).standard_normal((1, 8 * b + 1, n))
         ref = stepwise(kernel, probe)
-        dev = float(np.abs(blocks.outputs(probe) - ref).max() / np.abs(ref).max())
+        dev = float(np.abs(blocks.outputs(probe)[0] - ref).max() / np.abs(ref).max())
         return cls(**{**blocks.__dict__, "deviation": dev})
 
-    def outputs(self, force) -> np.ndarray:
-        """(x, ẋ, 𝒜_ẋ z) (R, T, 3n) from rest under ``force`` (R, T, n)."""
+    def outputs(self, force, state=None) -> tuple:
+        """(x, ẋ, 𝒜_ẋ z) (R, T, 3n) from rest (or from ``state`` (R, ns) at the first sample)
+        under ``force`` (R, T, n), and the state at the last sample when T − 1 is a multiple of
+        the block size (else None)."""
         r, nt, n = force.shape
         b = self.size
         nb = -(-nt // b)
@@ -118,23 +122,29 @@ class BlockRecursion:
         fb = np.ascontiguousarray(win.transpose(0, 1, 3, 2)).reshape(r, nb, (b + 1) * n)
         drive = fb @ self.drive  # (R, nb, ns)
         first = np.zeros_like(drive)
+        if state is not None:
+            first[:, 0] = state
         for k in range(nb - 1):
             first[:, k + 1] = first[:, k] @ self.power_t + drive[:, k]
         y = first @ self.state_map
         y += fb @ self.force_map
-        return y.reshape(r, nb * b, 3 * n)[:, :nt]
+        last = first[:, -1].copy() if (nt - 1) % b == 0 else None
+        return y.reshape(r, nb * b, 3 * n)[:, :nt], last
 
 
-def stepwise(kernel: CumminsStep, force, bar=None) -> np.ndarray:
-    """(x, ẋ, 𝒜_ẋ z) (R, T, 3n) from rest under ``force`` (R, T, n) by the recursion step by step,
-    time-major (each step reads and writes contiguous rows)."""
+def stepwise(kernel: CumminsStep, force, bar=None, *, state=None) -> np.ndarray:
+    """(x, ẋ, 𝒜_ẋ z) (R, T, 3n) from rest (or from ``state`` (R, ns), changed in place to the
+    last sample's) under ``force`` (R, T, n) by the recursion step by step, time-major (each step
+    reads and writes contiguous rows)."""
     r, nt, n = force.shape
     ft = np.ascontiguousarray(force.transpose(1, 0, 2))  # (T, R, n)
     g = np.zeros((nt, r, kernel.ns))
     g[:-1] = kernel.forcing(ft[:-1], ft[1:])
     phi_t = kernel.phi_t
     out = np.zeros((nt, r, 3 * n))
-    zk, tmp = np.zeros((r, kernel.ns)), np.empty((r, kernel.ns))
+    zk, tmp = (np.zeros((r, kernel.ns)) if state is None else state), np.empty((r, kernel.ns))
+    out[0, :, : 2 * n] = zk[:, : 2 * n]
+    out[0, :, 2 * n :] = zk @ kernel.acc_state
     for k in range(nt - 1):
         np.dot(zk, phi_t, out=tmp)
         np.add(tmp, g[k], out=zk)
@@ -159,24 +169,31 @@ def _blocks_of(kernel: CumminsStep, size: int) -> BlockRecursion:
 _BLOCKS: dict = {}
 
 
-def run_forced(kernel: CumminsStep, force, *, bar=None) -> ForcedRun:
-    """R runs from rest (z₀ = 0) under forces known in advance, ``force`` (R, T, n): in blocks
-    (:class:`BlockRecursion`) when the model's probe passes, else step by step (see the module
-    notes). ``bar``: a progress bar (``update``, ``close``) or None. Raises
-    :class:`~seakeep.errors.ComputationError` when the states turn non-finite.
+def run_forced(
+    kernel: CumminsStep, force, *, bar=None, state=None, block: int | None = None, check: bool = True
+) -> ForcedRun:
+    """R runs from rest (z₀ = 0, or ``state`` (R, ns) at the first sample) under forces known
+    in advance, ``force`` (R, T, n): in blocks (:class:`BlockRecursion`, ``block`` steps each;
+    default ≈ √T, 8 … 32) when the model's probe passes, else step by step (see the module
+    notes). The run's last state is returned when T − 1 is a multiple of ``block`` (or the run
+    went step by step): a record in segments of whole blocks continues from it exactly.
+    ``bar``: a progress bar (``update``, ``close``) or None. Raises
+    :class:`~seakeep.errors.ComputationError` when the states turn non-finite (unless ``check``
+    is False: the caller checks the motions itself).
     """
     r, nt, n = force.shape
-    blocks = _blocks_of(kernel, max(8, min(32, math.isqrt(nt))))
+    blocks = _blocks_of(kernel, block or max(8, min(32, math.isqrt(nt))))
     if blocks.deviation <= PROBE_TOLERANCE:
-        out = blocks.outputs(force)
+        out, last = blocks.outputs(force, state)
         if bar is not None:
             bar.update(nt)
     else:
-        out = stepwise(kernel, force, bar)
-    if not np.all(np.isfinite(out[:, -1])):
+        last = np.zeros((r, kernel.ns)) if state is None else np.array(state, float)
+        out = stepwise(kernel, force, bar, state=last)
+    if check and not np.all(np.isfinite(out[:, -1])):
         raise ComputationError(
             "the simulation diverged (non-finite states); check the model's stability "
             "(VesselModel.max_growth_rate) and the step."
         )
     acc = out[..., 2 * n :] + force @ kernel.acc_force
-    return ForcedRun(position=out[..., :n], velocity=out[..., n : 2 * n], acceleration=acc)
+    return ForcedRun(position=out[..., :n], velocity=out[..., n : 2 * n], acceleration=acc, state=last)

@@ -8,8 +8,11 @@ goes, the summary, ``close`` whatever happens. :func:`~seakeep.sim.simulate` use
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import math
+import signal
+import threading
 from dataclasses import dataclass
 
 import numpy as np
@@ -19,7 +22,19 @@ from seakeep.conventions import vertical_arms
 from seakeep.sim.comfort import comfort_summary
 from seakeep.sim.recorders.base import RunHeader
 
-__all__ = ["point_vertical", "default_points", "run_attrs", "RunColumns", "RunLog", "StepLog"]
+__all__ = [
+    "point_vertical",
+    "default_points",
+    "run_attrs",
+    "RunColumns",
+    "RunLog",
+    "StepLog",
+    "BLOCK_SECONDS",
+]
+
+#: simulated time [s] of the blocks a run driven step by step hands to its sinks (a killed run
+#: loses at most about this much of its log, plus the sink's open chunk)
+BLOCK_SECONDS = 2.0
 
 
 def point_vertical(values, dofs, point) -> np.ndarray:
@@ -91,6 +106,27 @@ def _config(vessel, sea, attrs, duration, n_components) -> dict:
     }
 
 
+@contextlib.contextmanager
+def whole_blocks():
+    """Hold a Ctrl-C (SIGINT) that arrives while a block is handed to the sinks until every sink
+    has it, then act on it (KeyboardInterrupt, or the handler that was set): an interrupted run's
+    sinks hold the same samples. Outside the main thread it does nothing (signals go there)."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    held = []
+    previous = signal.signal(signal.SIGINT, lambda sig, frame: held.append(frame))
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)
+        if held:
+            if callable(previous) and previous is not signal.default_int_handler:
+                previous(signal.SIGINT, held[0])
+            else:
+                raise KeyboardInterrupt
+
+
 class RunLog:
     """The run's side of the recorder interface (see the module notes).
 
@@ -105,8 +141,6 @@ class RunLog:
         The run's configuration for the header (``notes``: warnings raised setting it up;
         ``reward_terms``: the names of an env's reward columns).
     """
-
-    block = 2000
 
     def __init__(
         self,
@@ -124,6 +158,8 @@ class RunLog:
         reward_terms=(),
     ):
         self.recorders = tuple(recorders)
+        #: samples a block handed to the sinks holds: :data:`BLOCK_SECONDS` of simulated time
+        self.block = max(1, int(round(BLOCK_SECONDS / attrs["dt"])))
         self.vessel, self.realization, self.points = vessel, realization, points
         self._started = []
         self.eta = None
@@ -138,7 +174,7 @@ class RunLog:
             config=_config(vessel, sea, attrs, duration, n_components),
             notes=notes,
             mesh=vessel.hull.mesh() if vessel.hull is not None else None,
-            wave_field=None if realization is None else realization.surface,
+            wave_field=None if realization is None else realization.surface_patch,
             reward_terms=tuple(reward_terms),
         )
         try:
@@ -178,8 +214,9 @@ class RunLog:
         }
         if reward is not None:
             block["reward"] = reward[sl]
-        for r in self.recorders:
-            r.write(block)
+        with whole_blocks():
+            for r in self.recorders:
+                r.write(block)
 
     def finish(self, summary: dict) -> None:
         """Hand the summary (``msi``, ``msdv`` per point) to the sinks."""

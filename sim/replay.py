@@ -13,18 +13,18 @@ from __future__ import annotations
 import dataclasses
 import json
 import math
-import struct
 import warnings
-from dataclasses import dataclass
 from pathlib import Path
 from typing import NamedTuple
 
 import numpy as np
 
+import seakeep
 from seakeep import lazy
 from seakeep.errors import LogFileError, SeakeepWarning
 from seakeep.sim.recorders.base import CHANNELS, RunHeader
-from seakeep.sim.recorders.mcap import TOPICS, message_field
+from seakeep.sim.recorders.mcap import TOPICS, foxglove_schema, live_topics, topic_keys, topic_layout
+from seakeep.sim.recorders.mcapread import read_mcap
 from seakeep.sim.recorders.rerun import RerunRecorder
 from seakeep.sim.simulate import simulate
 from seakeep.sim.vessel import default_vessel
@@ -48,115 +48,85 @@ _DIMS = {
 }
 
 
-def _damaged():
-    """The exceptions a damaged or cut MCAP file raises while being read."""
-    import zstandard  # the MCAP reader's own dependencies: loaded with the reader
-    from mcap.exceptions import McapError
-
-    return (McapError, EOFError, ValueError, OSError, KeyError, struct.error, zstandard.ZstdError)
-
-
-@dataclass(frozen=True)
-class _Records:
-    """What a pass over the file gave: the metadata records, the decoded messages per topic, and
-    whether both passes reached the end."""
-
-    meta: dict
-    rows: dict
-    complete: bool
-
-
-def _read_records(path: Path) -> _Records:
-    from mcap.reader import NonSeekingReader  # the MCAP SDK, loaded when a log is read
-
-    damaged = _damaged()
-    with open(path, "rb") as f:
-        head = f.read(len(_MAGIC))
-        if head != _MAGIC:
-            raise LogFileError(
-                f"{path}: not an MCAP file (it starts with {head[:8]!r}, MCAP files with "
-                f"{_MAGIC!r}); give a log written by seakeep (McapRecorder, seakeep simulate --mcap)."
-            )
-        f.seek(0)
-        meta, rows, complete = {}, {t: [] for t in TOPICS}, True
-        try:
-            for rec in NonSeekingReader(f, validate_crcs=True).iter_metadata():
-                meta[rec.name] = dict(rec.metadata)
-        except damaged:
-            complete = False
-        f.seek(0)
-        try:
-            for _, channel, message in NonSeekingReader(f, validate_crcs=True).iter_messages(
-                log_time_order=False
-            ):
-                if channel.topic in rows and channel.topic != "/vessel/pose":
-                    rows[channel.topic].append(json.loads(message.data))
-        except damaged:
-            complete = False
-    if "seakeep.run" not in meta:
+def _contents(path: Path):
+    """The file's records (:func:`~seakeep.sim.recorders.mcapread.read_mcap`), refusing what is
+    not a seakeep run log."""
+    if path.is_dir():
+        raise LogFileError(f"{path} is a directory; give a run log (.mcap) written by seakeep.")
+    try:
+        recs = read_mcap(path)
+    except FileNotFoundError:
+        raise LogFileError(f"{path}: no such file; give a run log (.mcap) written by seakeep.") from None
+    except ValueError as err:
+        raise LogFileError(
+            f"{path}: {err}; MCAP files start with {_MAGIC!r}. Give a log written by seakeep "
+            "(McapRecorder, seakeep simulate --mcap)."
+        ) from None
+    run = recs.metadata.get("seakeep.run")
+    if run is None:
         raise LogFileError(
             f"{path}: an MCAP file without the seakeep.run metadata record — not a seakeep run log, "
             "or cut before its header; nothing to read."
         )
-    return _Records(meta=meta, rows=rows, complete=complete)
+    if run.get("encoding") != "protobuf":
+        raise LogFileError(
+            f"{path}: a seakeep log with JSON messages (seakeep {run.get('version', '?')}); this version "
+            f"({seakeep.__version__}) writes and reads protobuf logs. Read it with the version that wrote it."
+        )
+    return recs
 
 
-def _column(msgs, c, names, n):
-    """One column of ``n`` messages: (dims, values) for the Dataset."""
-    field = message_field(c)
-    if names is None:
-        return ("time",), np.array([m[field] for m in msgs], float)
-    if not names:
-        return ("time", "actuator_input"), np.zeros((n, 0))
-    return ("time", _DIMS[c]), np.array([[m[field][k] for k in names] for m in msgs], float).reshape(
-        n, len(names)
-    )
-
-
-def _columns(rows, header) -> tuple:
-    """The Dataset's variables of the messages (as many samples as every logged topic has), and
-    that number."""
-    dofs, inputs, points = header["dofs"], header["actuator_inputs"], header["points"]
-    terms = header.get("reward_terms", [])
-    present = {
-        t
-        for t in rows
-        if t != "/vessel/pose"
-        and (t not in ("/actuators", "/controller") or inputs)
-        and (t != "/reward" or terms)
-    }
-    n = min(len(rows[t]) for t in present)
-    keys = {
-        "position": dofs,
-        "velocity": dofs,
-        "acceleration": dofs,
-        "force": dofs,
-        "wave_elevation": None,
-        "actuator": inputs,
-        "command": inputs,
-        "vertical_acceleration": list(points),
-        "reward": terms,
-    }
-    data = {
-        c: _column(rows[topic][:n], c, keys[c], n)
-        for topic, (_, cols) in TOPICS.items()
-        if topic != "/reward" or terms
-        for c in cols
-    }
-    return data, n
+def _topic_columns(recs, topic: str, keys: dict, path) -> tuple:
+    """(times (m,) [s], {column: values (m, …)}) of a data topic's messages."""
+    _, rows = recs.payloads(topic)
+    cols = TOPICS[topic][1]
+    if not len(rows):
+        vals = np.zeros((0, 1 + sum(1 if keys[c] is None else len(keys[c]) for c in cols)))
+    else:
+        try:
+            vals = topic_layout(topic, keys).decode(rows)
+        except (ValueError, TypeError):
+            raise LogFileError(
+                f"{path}: the {topic} messages are not in the layout its header describes; the file "
+                "was not written by seakeep's McapRecorder, or is damaged."
+            ) from None
+    out, j = {}, 1
+    for c in cols:
+        w = 1 if keys[c] is None else len(keys[c])
+        out[c] = vals[:, j] if keys[c] is None else vals[:, j : j + w]
+        j += w
+    return vals[:, 0], out
 
 
 def read_log(path) -> xr.Dataset:
     """The run logged in the MCAP file ``path`` as an xarray Dataset (the variables and
-    coordinates of :func:`~seakeep.sim.simulate`; float64 values exact)."""
+    coordinates of :func:`~seakeep.sim.simulate`; float64 values exact). A file cut short (a
+    killed run) gives the samples of its complete chunks, with a
+    :class:`~seakeep.errors.SeakeepWarning` saying how many of the run's."""
     path = Path(path)
-    recs = _read_records(path)
-    header = json.loads(recs.meta["seakeep.run"]["header"])
-    attrs = json.loads(recs.meta["seakeep.run"]["attrs"])
+    recs = _contents(path)
+    header = json.loads(recs.metadata["seakeep.run"]["header"])
+    attrs = json.loads(recs.metadata["seakeep.run"]["attrs"])
     points, terms = header["points"], header.get("reward_terms", [])
-    data, n = _columns(recs.rows, header)
-    t = np.array([m["time"] for m in recs.rows["/motions"][:n]], float)
-    summary = recs.meta.get("seakeep.summary")
+    run = RunHeader(
+        dofs=tuple(header["dofs"]),
+        actuator_inputs=tuple(header["actuator_inputs"]),
+        points=points,
+        dt=header["dt"],
+        reward_terms=tuple(terms),
+    )
+    keys = topic_keys(run)
+    topics = [t for t in live_topics(run) if t != "/vessel/pose"]
+    read = {t: _topic_columns(recs, t, keys, path) for t in topics}
+    n = min(read[t][0].size for t in topics)
+    t = read["/motions"][0][:n]
+    data = {}
+    for topic in topics:
+        for c, v in read[topic][1].items():
+            data[c] = (("time",), v[:n]) if keys[c] is None else (("time", _DIMS[c]), v[:n])
+    if not header["actuator_inputs"]:
+        data["actuator"] = data["command"] = (("time", "actuator_input"), np.zeros((n, 0)))
+    summary = recs.metadata.get("seakeep.summary")
     if summary is not None:
         for name in ("msi", "msdv"):
             data[name] = (
@@ -243,19 +213,8 @@ def rebuild(path) -> RebuiltRun:
 
 
 def _metadata(path) -> dict:
-    from mcap.reader import NonSeekingReader  # the MCAP SDK, loaded when a log is read
-
-    with open(path, "rb") as f:
-        if f.read(len(_MAGIC)) != _MAGIC:
-            raise LogFileError(f"{path}: not an MCAP file; give a log written by seakeep.")
-        f.seek(0)
-        try:
-            for rec in NonSeekingReader(f).iter_metadata():
-                if rec.name == "seakeep.run":
-                    return {k: json.loads(v) if k != "version" else v for k, v in rec.metadata.items()}
-        except Exception:  # a damaged tail: the header comes first, so reaching here means it is missing
-            pass
-    raise LogFileError(f"{path}: no seakeep.run metadata record; not a seakeep run log.")
+    run = _contents(Path(path)).metadata["seakeep.run"]
+    return {k: json.loads(v) if k in ("header", "attrs", "config") else v for k, v in run.items()}
 
 
 def resimulate(path, *, vessel=None) -> Resimulation:
@@ -263,6 +222,11 @@ def resimulate(path, *, vessel=None) -> Resimulation:
     commands — and compare. Returns (logged, again, largest absolute difference of position,
     velocity and acceleration as a dict) as a :class:`Resimulation`."""
     logged = read_log(path)
+    if logged.sizes["time"] == 0:
+        raise LogFileError(
+            f"{path}: the log holds no samples (the run was stopped before its first chunk was "
+            "written); there is nothing to resimulate against. Run it again with simulate()."
+        )
     v, sea, config = rebuild(path) if vessel is None else (vessel, *rebuild_sea(path))
     a = logged.attrs
     if sea is not None and int(a.get("seed", -1)) < 0:
@@ -322,7 +286,7 @@ def to_rerun(path, rrd=None, *, spawn: bool = False) -> None:
             a = ds.attrs
             wave_field = realize(
                 vessel, sea, seed=int(a["seed"]), n_components=int(a["n_components"])
-            ).surface
+            ).surface_patch
     except LogFileError:
         pass
     header = RunHeader(
@@ -357,16 +321,10 @@ def to_rerun(path, rrd=None, *, spawn: bool = False) -> None:
 
 def _mesh(path):
     """The hull mesh of the log's /vessel/hull message, or None."""
-    from mcap.reader import NonSeekingReader  # the MCAP SDK, loaded when a log is read
-
-    with open(path, "rb") as f:
-        try:
-            for _, channel, message in NonSeekingReader(f).iter_messages(
-                topics=["/vessel/hull"], log_time_order=False
-            ):
-                tri = json.loads(message.data)["entities"][0]["triangles"][0]
-                v = np.array([[p["x"], p["y"], p["z"]] for p in tri["points"]], float)
-                return v, np.array(tri["indices"], np.int64).reshape(-1, 3)
-        except Exception:
-            return None
-    return None
+    _, msgs = read_mcap(path).payloads("/vessel/hull")
+    if not len(msgs):
+        return None
+    data = msgs[0] if isinstance(msgs, list) else msgs[0].tobytes()
+    tri = foxglove_schema("SceneUpdate").FromString(data).entities[0].triangles[0]
+    v = np.array([[p.x, p.y, p.z] for p in tri.points], float)
+    return v, np.array(tri.indices, np.int64).reshape(-1, 3)

@@ -11,66 +11,23 @@ from __future__ import annotations
 
 import math
 import warnings
-from dataclasses import dataclass
 
 import numpy as np
 
 from seakeep import lazy
 from seakeep.errors import InputError
+from seakeep.sim.bounds import check_step, check_vessel
 from seakeep.sim.comfort import comfort_summary
 from seakeep.sim.cummins import CumminsStep, discretise
-from seakeep.sim.forcing import WaveForcing, force_series, wave_forcing
+from seakeep.sim.forcing import WaveForcing, wave_forcing
 from seakeep.sim.integrate import Simulator
-from seakeep.sim.openloop import run_forced
 from seakeep.sim.recording import RunColumns, RunLog, default_points, point_vertical, run_attrs
+from seakeep.sim.runloop import OpenLoopRun, open_loop, run
 from seakeep.sim.waves import WaveRealization, realize
 
 xr = lazy.module("xarray")
 
 __all__ = ["simulate", "simulate_many", "point_vertical", "OpenLoopRun"]
-
-
-def _bar(progress, total):
-    if not progress:
-        return None
-    from tqdm import tqdm  # optional display: only when asked for
-
-    return tqdm(total=total, desc="simulate", unit="step", leave=False, mininterval=0.5)
-
-
-@dataclass(frozen=True)
-class OpenLoopRun:
-    """R open-loop runs from rest: ``position``, ``velocity``, ``acceleration``, ``force`` (R, T, n)
-    and ``elevation`` (R, T) at the origin (zero unless asked for)."""
-
-    position: np.ndarray
-    velocity: np.ndarray
-    acceleration: np.ndarray
-    force: np.ndarray
-    elevation: np.ndarray
-
-
-def open_loop(
-    kernel: CumminsStep, forcing: WaveForcing, t, *, elevation=None, progress: bool = False
-) -> OpenLoopRun:
-    """R runs from rest, open loop (actuators at rest), on the time grid ``t`` (T,): the force
-    of the stacked ``forcing`` (R, N, n) by :func:`~seakeep.sim.forcing.force_series` (with the
-    elevation when ``elevation`` (R, N) gives the components' a e^{iφ}), the recursion by
-    :func:`~seakeep.sim.openloop.run_forced`."""
-    series = force_series(forcing, t, elevation=elevation)
-    bar = _bar(progress, t.size)
-    try:
-        run = run_forced(kernel, series.force, bar=bar)
-    finally:
-        if bar is not None:
-            bar.close()
-    return OpenLoopRun(
-        position=run.position,
-        velocity=run.velocity,
-        acceleration=run.acceleration,
-        force=series.force,
-        elevation=series.elevation,
-    )
 
 
 def _draw(vessel, sea, *, rng, seed, n_components):
@@ -82,60 +39,6 @@ def _draw(vessel, sea, *, rng, seed, n_components):
     for w in caught:
         warnings.warn(w.message, w.category, stacklevel=3)
     return realization, tuple(str(w.message) for w in caught)
-
-
-def _closed_loop(sim, controller, cols: RunColumns, log: RunLog, progress) -> None:
-    """Step ``sim`` with ``controller`` over the run, filling ``cols``; hands blocks to ``log``
-    as it goes, and every sample reached also on an exception or Ctrl-C."""
-    nt = cols.time.size
-    n_act = cols.actuator.shape[1]
-    st = sim.state
-    bar = _bar(progress, nt)
-    done = filled = 0
-    try:
-        for k in range(nt):
-            cols.position[k], cols.velocity[k] = st["position"], st["velocity"]
-            cols.acceleration[k], cols.force[k] = st["acceleration"], st["force"]
-            if n_act:
-                cols.actuator[k] = np.concatenate(st["actuators"])
-            filled = k + 1
-            if k == nt - 1:
-                break
-            u = controller(st)
-            if n_act:
-                cols.command[k] = np.concatenate([np.atleast_1d(np.asarray(c, float)) for c in u])
-            if k + 1 - done >= log.block:  # hand a block to the sinks while the run goes on
-                log.write(cols, done, k + 1)
-                done = k + 1
-            st = sim.step(u)
-            if bar is not None:
-                bar.update()
-    finally:
-        if bar is not None:
-            bar.close()
-        log.write(cols, done, filled)
-
-
-def _run(sim, controller, cols, log, progress):
-    """The run into ``cols``: open loop (the forcing known in advance, the recursion in blocks)
-    or closed loop through the step API. Returns the open loop's elevation at the origin (from
-    the same block products as the force), or None."""
-    if controller is not None:
-        _closed_loop(sim, controller, cols, log, progress)
-        return None
-    rz = sim.realization
-    amps = None if rz is None else rz.complex_amplitudes()[None]
-    run = open_loop(
-        sim.kernel, WaveForcing.stack([sim.forcing]), cols.time, elevation=amps, progress=progress
-    )
-    cols.position[:], cols.velocity[:], cols.acceleration[:] = (
-        run.position[0],
-        run.velocity[0],
-        run.acceleration[0],
-    )
-    cols.force[:] = run.force[0]
-    log.write(cols, 0, cols.time.size, eta=run.elevation[0])
-    return run.elevation[0]
 
 
 def _elevation(realization, t) -> np.ndarray:
@@ -184,6 +87,7 @@ def simulate(
     memory: bool = True,
     progress: bool = False,
     realization=None,
+    allow_unstable: bool = False,
 ) -> xr.Dataset:
     """Integrate the Cummins equation of ``vessel`` in ``sea`` for ``duration`` seconds.
 
@@ -212,6 +116,18 @@ def simulate(
         Radiation memory on (default) or off (constant A∞, B∞).
     realization
         A ready :class:`~seakeep.sim.waves.WaveRealization` instead of ``sea``.
+    allow_unstable
+        Run a vessel whose Cummins system is unstable (refused otherwise:
+        :class:`~seakeep.errors.UnstableModelError`).
+
+    Raises
+    ------
+    InputError
+        For a step longer than the run or too long for the sea (the rule:
+        :func:`~seakeep.sim.bounds.check_step`), before anything is computed.
+    DivergenceError
+        When the motions leave physical bounds (:func:`~seakeep.sim.bounds.motion_bounds`); the
+        samples before are in the logs.
 
     Returns
     -------
@@ -236,11 +152,15 @@ def simulate(
     >>> run["point"].values.tolist(), bool((run["msi"] >= 0).all())
     (['bow', 'origin'], True)
     """
-    if not (math.isfinite(duration) and duration > 0):
+    if isinstance(duration, bool) or not (
+        isinstance(duration, (int, float)) and math.isfinite(duration) and duration > 0
+    ):
         raise InputError(f"duration must be > 0 s; got {duration!r}.")
+    check_vessel(vessel, allow_unstable=allow_unstable)
     notes = ()
     if realization is None and sea is not None:
         realization, notes = _draw(vessel, sea, rng=rng, seed=seed, n_components=n_components)
+    check_step(dt, duration, realization)
     sim = Simulator(vessel, realization, dt, memory=memory)
     nt = int(round(duration / dt)) + 1
     cols = RunColumns.empty(np.arange(nt) * dt, len(vessel.dofs), sim.actuators.n_inputs)
@@ -268,7 +188,7 @@ def simulate(
         notes=notes,
     )
     try:
-        eta = _run(sim, controller, cols, log, progress)
+        eta = run(sim, controller, cols, log, progress)
         if eta is None:  # closed loop: computed block by block for the sinks, or now
             eta = log.eta if log.eta is not None else _elevation(realization, cols.time)
         vacc = log.vertical(cols.acceleration)
@@ -357,11 +277,18 @@ def simulate_many(
         ``position``, ``velocity``, ``acceleration``, ``force`` on (run, time, dof) and
         ``wave_elevation`` on (run, time); coordinate ``seed`` on ``run``.
     """
+    check_vessel(vessel)
+    if isinstance(duration, bool) or not (
+        isinstance(duration, (int, float)) and math.isfinite(duration) and duration > 0
+    ):
+        raise InputError(f"duration must be > 0 s; got {duration!r}.")
     seeds = [int(s) for s in np.atleast_1d(seeds)]
     seas = list(sea) if isinstance(sea, (list, tuple)) else [sea] * len(seeds)
     if len(seas) != len(seeds):
         raise InputError(f"{len(seas)} seas for {len(seeds)} seeds; give one sea, or one per seed.")
     reals = _realizations(vessel, seas, seeds, n_components, common_frequencies)
+    for rz in reals[:1]:
+        check_step(dt, duration, rz)
     groups = [reals[i : i + int(batch)] for i in range(0, len(reals), int(batch))]
     if executor is None:
         parts = [_batch(vessel, grp, duration, dt, memory) for grp in groups]

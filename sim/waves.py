@@ -41,7 +41,7 @@ __all__ = ["Sea", "WaveRealization", "pierson_moskowitz", "jonswap", "spreading"
 
 def _positive(**kw):
     for k, v in kw.items():
-        if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
+        if isinstance(v, bool) or not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
             raise InputError(f"{k} must be a finite number > 0; got {v!r}.")
 
 
@@ -139,15 +139,16 @@ class WaveRealization:
             out += self.amplitude[j] * np.cos(we[j] * t - kx[j] * x - ky[j] * y + self.phase[j])
         return out
 
-    def surface(self, t, x, y) -> np.ndarray:
-        """η [m] (F, V) on a fixed set of vessel-frame points (x, y) (V,) at times t (F,): one
-        complex matrix product, Re[(a e^{i(φ − k·x)}) e^{iω_e t}] — for drawing a patch of the
-        sea at many instants (the same values as :meth:`elevation`)."""
-        t, x, y = (np.atleast_1d(np.asarray(v, float)) for v in (t, x, y))
-        kx = self.wavenumber * np.cos(self.direction)
-        ky = self.wavenumber * np.sin(self.direction)
-        space = self.amplitude * np.exp(1j * (self.phase - np.outer(x, kx) - np.outer(y, ky)))  # (V, N)
-        return (np.exp(1j * np.outer(t, self.encounter_omega)) @ space.T).real
+    def surface(self, t, x, y) -> np.ndarray:  # η [m] (F, V) at (x, y) (V,), t (F,): surface_patch
+        return self.surface_patch(x, y)(t)
+
+    def surface_patch(self, x, y):
+        """η on fixed vessel-frame points (x, y) (V,) [m] as a function of times t (F,) → (F, V): the
+        spatial factor a e^{i(φ − k·x)} once, then two real matrix products a call (for drawing)."""
+        kx, ky = self.wavenumber * np.cos(self.direction), self.wavenumber * np.sin(self.direction)
+        sp = self.amplitude[:, None] * np.exp(1j * (self.phase[:, None] - np.outer(kx, x) - np.outer(ky, y)))
+        re, im, we = np.ascontiguousarray(sp.real), np.ascontiguousarray(sp.imag), self.encounter_omega
+        return lambda t: np.cos(wt := np.outer(np.atleast_1d(t), we)) @ re - np.sin(wt) @ im
 
     def complex_amplitudes(self) -> np.ndarray:
         """a e^{iφ} (N,): η at the origin is Re Σ a e^{i(ω_e t + φ)}."""

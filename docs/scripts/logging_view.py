@@ -64,8 +64,9 @@ def draw(rrd, out, at: float) -> Path:
     _, qq = _component(rrd, "/world/vessel", "Transform3D:quaternion")
     wt, wv = _component(rrd, "/world/waves", "Mesh3D:vertex_positions")
     _, wtri = _component(rrd, "/world/waves", "Mesh3D:triangle_indices", static=True)
-    th, heave = _component(rrd, "/motions/position/Heave", "Scalars:scalars")
-    _, pitch = _component(rrd, "/motions/position/Pitch", "Scalars:scalars")
+    th, pos = _component(rrd, "/motions/position", "Scalars:scalars")  # a series per DOF: Heave, Pitch
+    pos = np.asarray([np.ravel(p) for p in pos], float)
+    heave, pitch = pos[:, :1], pos[:, 1:2]
     k = int(np.searchsorted(tt, at * 1e9, side="right")) - 1  # the latest sample at `at`, as the viewer shows
     hull = np.asarray(hv[0], float) @ _rotation(qq[k][0]).T + tr[k][0]
     kw = int(np.searchsorted(wt, at * 1e9, side="right")) - 1

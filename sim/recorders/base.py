@@ -37,9 +37,9 @@ class RunHeader:
     ``dt`` [s]; ``attrs`` the run's attributes (as :func:`~seakeep.sim.simulate` sets them);
     ``config`` a JSON-serialisable description of the run (vessel, sea, seed, package version);
     ``mesh`` the hull's (vertices (V, 3) [m], triangles (F, 3)) in the vessel frame, or None;
-    ``notes`` the warnings raised while the run was set up; ``wave_field`` η(t (F,), x (V,),
-    y (V,)) → (F, V) [m] at vessel-frame points (the realization's ``surface``), or None in
-    calm water; ``reward_terms`` the names of the reward columns (an env's), or ().
+    ``notes`` the warnings raised while the run was set up; ``wave_field`` the realization's
+    ``surface_patch``: (x (V,), y (V,)) [m] → (t (F,) → η (F, V) [m]) at vessel-frame points, or
+    None in calm water; ``reward_terms`` the names of the reward columns (an env's), or ().
     """
 
     dofs: tuple

@@ -1,29 +1,32 @@
 """MCAP sink: a self-describing, chunked, compressed log of a run (Foxglove reads it).
 
-Topics, one per group, JSON messages with a JSON schema each (SI units and signs in the
-schemas' descriptions), ``log_time`` = ``publish_time`` = simulated time in ns:
+Topics, one per group, protobuf messages (a message per sample; SI units and signs as the
+fields' comments in the schemas), ``log_time`` = ``publish_time`` = simulated time in ns:
 
-- ``/motions`` (``seakeep.Motions``): ``position``, ``velocity``, ``acceleration``, ``force`` —
-  objects keyed by DOF name;
+- ``/motions`` (``seakeep.Motions``): ``time`` [s], ``position``, ``velocity``, ``acceleration``,
+  ``force`` — nested messages with a double per DOF (``position.Heave``);
 - ``/waves`` (``seakeep.Waves``): ``elevation`` at the vessel-frame origin;
 - ``/actuators`` (``seakeep.Actuators``): ``actuator`` (the deflection) keyed by actuator input;
 - ``/controller`` (``seakeep.ControllerOutput``): ``command`` keyed by actuator input;
 - ``/comfort`` (``seakeep.VerticalAcceleration``): ``vertical_acceleration`` keyed by point;
 - ``/reward`` (``seakeep.Reward``, an env's runs only): the reward and its terms, keyed by name;
-- ``/vessel/pose`` (``foxglove.FrameTransform``): the vessel frame in the ``world`` frame
+- ``/vessel/pose`` (``foxglove.FrameTransform``, the official schema): the vessel frame in the ``world`` frame
   (heave as z; roll, pitch, yaw as a quaternion), for Foxglove's 3D panel;
 - ``/vessel/hull`` (``foxglove.SceneUpdate``, once): the hull mesh, frame-locked to the vessel;
 - ``/log`` (``foxglove.Log``): the run's setup and the warnings raised setting it up.
 
 A metadata record ``seakeep.run`` holds the header (axes, dt, attributes) and the run's
 configuration as JSON strings, written before the first message; ``seakeep.summary`` (MSI,
-MSDV) at the end. Chunks are zstd-compressed (``chunk_size`` bytes of messages each) and the
-full indexes are kept (:mod:`seakeep.sim.recorders.mcapio`, the writer). Floats are written by
-``repr`` — exact for float64.
+MSDV) at the end. Chunks span at most ``chunk_seconds`` of simulated time, are zstd-compressed
+and the full indexes are kept (:mod:`seakeep.sim.recorders.mcapio`, the writer). Floats are
+float64 on the wire — exact. The seakeep schemas are built per run (their fields are the run's
+names, made protobuf identifiers by :func:`~seakeep.sim.recorders.protowire.field_names`); the
+field order follows the run's header, which :func:`~seakeep.sim.read_log` decodes by.
 """
 
 from __future__ import annotations
 
+import importlib
 import json
 import math
 from pathlib import Path
@@ -33,10 +36,24 @@ import numpy as np
 import seakeep
 from seakeep.sim.recorders.base import Recorder, RunHeader
 from seakeep.sim.recorders.mcapio import McapFile
+from seakeep.sim.recorders.protowire import (
+    FixedLayout,
+    descriptor_set,
+    field_names,
+    frame_transforms,
+    seakeep_descriptor_set,
+)
 
-__all__ = ["McapRecorder", "TOPICS", "message_field"]
-
-_NUM = {"type": "number"}
+__all__ = [
+    "McapRecorder",
+    "TOPICS",
+    "GROUPS",
+    "message_field",
+    "topic_keys",
+    "topic_layout",
+    "live_topics",
+    "foxglove_schema",
+]
 
 #: topic → (schema name, the block columns it carries)
 TOPICS = {
@@ -70,137 +87,63 @@ def message_field(column: str) -> str:
     return _OUT.get(column, column)
 
 
-def _schema(name, cols, keys):
-    props = {"time": {"type": "number", "description": "simulated time [s]"}}
-    for c in cols:
-        if keys[c] is None:
-            props[message_field(c)] = {"type": "number", "description": _DESCRIPTION[c]}
-        else:
-            props[message_field(c)] = {
-                "type": "object",
-                "description": _DESCRIPTION[c],
-                "properties": {k: _NUM for k in keys[c]},
-            }
-    return {"title": name, "type": "object", "properties": props}
+#: the nested message of each column's names (None: a double)
+GROUPS = {
+    "position": "Dofs",
+    "velocity": "Dofs",
+    "acceleration": "Dofs",
+    "force": "Dofs",
+    "wave_elevation": None,
+    "actuator": "Inputs",
+    "command": "Inputs",
+    "vertical_acceleration": "Points",
+    "reward": "Terms",
+}
 
 
-def _frame_transform_schema():
-    vec = {"type": "object", "properties": {"x": _NUM, "y": _NUM, "z": _NUM}}
-    quat = {"type": "object", "properties": {"x": _NUM, "y": _NUM, "z": _NUM, "w": _NUM}}
-    stamp = {"type": "object", "properties": {"sec": {"type": "integer"}, "nsec": {"type": "integer"}}}
+def topic_keys(header: RunHeader) -> dict:
+    """The names of each column's entries ({column: names or None}) in the run ``header``."""
+    dofs, inputs = tuple(header.dofs), tuple(header.actuator_inputs)
     return {
-        "title": "foxglove.FrameTransform",
-        "type": "object",
-        "description": "the vessel frame (child) in the world frame (parent): heave as z, roll/pitch/yaw as "
-        "rotation; world x along the course, z up (pitch positive bow down in seakeep's frame "
-        "is a positive rotation about y)",
-        "properties": {
-            "timestamp": stamp,
-            "parent_frame_id": {"type": "string"},
-            "child_frame_id": {"type": "string"},
-            "translation": vec,
-            "rotation": quat,
-        },
+        "position": dofs,
+        "velocity": dofs,
+        "acceleration": dofs,
+        "force": dofs,
+        "wave_elevation": None,
+        "actuator": inputs,
+        "command": inputs,
+        "vertical_acceleration": tuple(header.points),
+        "reward": tuple(header.reward_terms),
     }
 
 
-_TIME = {"type": "object", "properties": {"sec": {"type": "integer"}, "nsec": {"type": "integer"}}}
-_VEC = {"type": "object", "properties": {"x": _NUM, "y": _NUM, "z": _NUM}}
-_QUAT = {"type": "object", "properties": {"x": _NUM, "y": _NUM, "z": _NUM, "w": _NUM}}
-_COLOR = {"type": "object", "properties": {"r": _NUM, "g": _NUM, "b": _NUM, "a": _NUM}}
+def topic_layout(topic: str, keys: dict) -> FixedLayout:
+    """The wire layout of a seakeep data topic's messages: ``time`` (field 1), then the topic's
+    columns (fields 2, …), each a double or a nested message of doubles numbered 1 … m in the
+    order of ``keys``."""
+    cols = TOPICS[topic][1]
+    return FixedLayout.of(
+        [(1, None)] + [(i + 2, None if keys[c] is None else len(keys[c])) for i, c in enumerate(cols)]
+    )
 
 
-def _scene_update_schema():
-    """foxglove.SceneUpdate with the parts used here (a triangle list per entity)."""
-    tri = {
-        "type": "object",
-        "properties": {
-            "pose": {"type": "object", "properties": {"position": _VEC, "orientation": _QUAT}},
-            "points": {"type": "array", "items": _VEC},
-            "color": _COLOR,
-            "colors": {"type": "array", "items": _COLOR},
-            "indices": {"type": "array", "items": {"type": "integer"}},
-        },
-    }
-    arr = {"type": "array", "items": {"type": "object"}}
-    entity = {
-        "type": "object",
-        "properties": {
-            "timestamp": _TIME,
-            "frame_id": {"type": "string"},
-            "id": {"type": "string"},
-            "lifetime": _TIME,
-            "frame_locked": {"type": "boolean"},
-            "metadata": arr,
-            "arrows": arr,
-            "cubes": arr,
-            "spheres": arr,
-            "cylinders": arr,
-            "lines": arr,
-            "triangles": {"type": "array", "items": tri},
-            "texts": arr,
-            "models": arr,
-        },
-    }
-    return {
-        "title": "foxglove.SceneUpdate",
-        "type": "object",
-        "description": "the hull as a triangle mesh in the vessel frame [m] "
-        "(frame-locked: it moves with the pose)",
-        "properties": {"deletions": arr, "entities": {"type": "array", "items": entity}},
-    }
+def live_topics(header: RunHeader) -> tuple:
+    """The data topics a run has (the actuator topics only with actuators, the reward only with
+    reward terms)."""
+    return tuple(
+        t
+        for t in TOPICS
+        if not (t in ("/actuators", "/controller") and not header.actuator_inputs)
+        and not (t == "/reward" and not header.reward_terms)
+    )
 
 
-def _log_schema():
-    return {
-        "title": "foxglove.Log",
-        "type": "object",
-        "description": "messages of the run: its setup, and the warnings raised (level 2 info, 3 warning)",
-        "properties": {
-            "timestamp": _TIME,
-            "level": {"type": "integer"},
-            "message": {"type": "string"},
-            "name": {"type": "string"},
-            "file": {"type": "string"},
-            "line": {"type": "integer"},
-        },
-    }
-
-
-def _hull_scene(vertices, triangles) -> dict:
-    pts = [{"x": float(x), "y": float(y), "z": float(z)} for x, y, z in vertices]
-    return {
-        "deletions": [],
-        "entities": [
-            {
-                "timestamp": {"sec": 0, "nsec": 0},
-                "frame_id": "vessel",
-                "id": "hull",
-                "lifetime": {"sec": 0, "nsec": 0},
-                "frame_locked": True,
-                "metadata": [],
-                "arrows": [],
-                "cubes": [],
-                "spheres": [],
-                "cylinders": [],
-                "lines": [],
-                "triangles": [
-                    {
-                        "pose": {
-                            "position": {"x": 0.0, "y": 0.0, "z": 0.0},
-                            "orientation": {"x": 0.0, "y": 0.0, "z": 0.0, "w": 1.0},
-                        },
-                        "points": pts,
-                        "color": {"r": 0.85, "g": 0.35, "b": 0.2, "a": 1.0},
-                        "colors": [],
-                        "indices": [int(i) for i in np.asarray(triangles).ravel()],
-                    }
-                ],
-                "texts": [],
-                "models": [],
-            }
-        ],
-    }
+def _schema(topic: str, keys: dict) -> bytes:
+    name, cols = TOPICS[topic]
+    groups = {GROUPS[c]: field_names(keys[c]) for c in cols if keys[c] is not None}
+    fields = [("time", None)] + [(message_field(c), GROUPS[c]) for c in cols]
+    docs = {"time": "simulated time [s]", **{message_field(c): _DESCRIPTION[c] for c in cols}}
+    return seakeep_descriptor_set(name.split(".")[1], fields, groups, docs)
 
 
 def quaternion(roll, pitch, yaw):
@@ -216,31 +159,34 @@ def quaternion(roll, pitch, yaw):
     )
 
 
-def _reprs(a: np.ndarray) -> list:
-    """The floats of ``a`` as exact JSON numbers (repr), non-finite ones as null."""
-    out = list(map(float.__repr__, a.ravel().tolist()))
-    if not np.isfinite(a).all():
-        for i in np.flatnonzero(~np.isfinite(a.ravel())):
-            out[i] = "null"
-    return out
+def foxglove_schema(name: str):
+    """The official Foxglove schema ``foxglove.<name>`` (its generated protobuf class)."""
+    return getattr(importlib.import_module(f"foxglove_schemas_protobuf.{name}_pb2"), name)
 
 
-def _template(topic: str, cols, keys) -> str:
-    """The JSON text of one message of ``topic`` with %s for each float, in column order."""
-    parts = ['"time":%s']
-    for c in cols:
-        name = message_field(c)
-        if keys[c] is None:
-            parts.append(f'"{name}":%s')
-        else:
-            parts.append(f'"{name}":{{' + ",".join(f"{json.dumps(k)}:%s" for k in keys[c]) + "}")
-    return "{" + ",".join(parts) + "}"
+def _hull_scene(scene_update, vertices, triangles) -> bytes:
+    """A ``foxglove.SceneUpdate`` with the hull as one triangle list, frame-locked to the vessel."""
+    update = scene_update()
+    entity = update.entities.add(frame_id="vessel", id="hull", frame_locked=True)
+    tri = entity.triangles.add()
+    tri.pose.orientation.w = 1.0
+    for x, y, z in np.asarray(vertices, float).tolist():
+        tri.points.add(x=x, y=y, z=z)
+    tri.color.r, tri.color.g, tri.color.b, tri.color.a = 0.85, 0.35, 0.2, 1.0
+    tri.indices.extend(int(i) for i in np.asarray(triangles).ravel())
+    return update.SerializeToString()
 
 
-_POSE = (
-    '{"timestamp":{"sec":%d,"nsec":%d},"parent_frame_id":"world","child_frame_id":"vessel",'
-    '"translation":{"x":%s,"y":%s,"z":%s},"rotation":{"x":%s,"y":%s,"z":%s,"w":%s}}'
-)
+def _pose(position, dofs) -> np.ndarray:
+    """Translation (x, y, z) and quaternion (x, y, z, w) of the vessel frame, (k, 7)."""
+    x = np.asarray(position, float)
+    get = {
+        d: x[:, dofs.index(d)] if d in dofs else np.zeros(x.shape[0])
+        for d in ("Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw")
+    }
+    return np.column_stack(
+        (get["Surge"], get["Sway"], get["Heave"]) + quaternion(get["Roll"], get["Pitch"], get["Yaw"])
+    )
 
 
 class McapRecorder(Recorder):
@@ -251,40 +197,36 @@ class McapRecorder(Recorder):
     path
         Output file (.mcap).
     chunk_size
-        Uncompressed bytes of messages per chunk (default 1 MiB): each full chunk is compressed
-        and written at once, so a killed run loses at most the chunk it was filling.
+        Uncompressed bytes of messages per chunk at most (default 1 MiB).
+    chunk_seconds
+        Simulated time a chunk spans at most [s] (default 2 s): each chunk is compressed and
+        written when full, so a killed run loses at most its last few seconds.
     """
 
-    def __init__(self, path, *, chunk_size: int = 1 << 20):
+    def __init__(self, path, *, chunk_size: int = 1 << 20, chunk_seconds: float = 2.0):
         self.path = Path(path)
         self.chunk_size = int(chunk_size)
+        self.chunk_seconds = float(chunk_seconds)
         self._file = None
 
     def start(self, header: RunHeader) -> None:
         self._header = header
-        self._file = McapFile(self.path, library=f"seakeep {seakeep.__version__}", chunk_size=self.chunk_size)
-        keys = {
-            "position": header.dofs,
-            "velocity": header.dofs,
-            "acceleration": header.dofs,
-            "force": header.dofs,
-            "wave_elevation": None,
-            "actuator": header.actuator_inputs,
-            "command": header.actuator_inputs,
-            "vertical_acceleration": tuple(header.points),
-            "reward": tuple(header.reward_terms),
-        }
-        self._keys = keys
-        self._channels, self._templates = {}, {}
-        for topic, (name, cols) in TOPICS.items():
-            if topic in ("/actuators", "/controller") and not header.actuator_inputs:
-                continue
-            if topic == "/reward" and not header.reward_terms:
-                continue
-            schema = _frame_transform_schema() if topic == "/vessel/pose" else _schema(name, cols, keys)
-            sid = self._file.schema(name, json.dumps(schema).encode())
+        self._file = McapFile(
+            self.path,
+            library=f"seakeep {seakeep.__version__}",
+            chunk_size=self.chunk_size,
+            chunk_seconds=self.chunk_seconds,
+        )
+        keys = topic_keys(header)
+        self._channels, self._layouts = {}, {}
+        for topic in live_topics(header):
+            name = TOPICS[topic][0]
+            if topic == "/vessel/pose":
+                sid = self._file.schema(name, descriptor_set(foxglove_schema("FrameTransform")))
+            else:
+                sid = self._file.schema(name, _schema(topic, keys))
+                self._layouts[topic] = topic_layout(topic, keys)
             self._channels[topic] = self._file.channel(topic, sid)
-            self._templates[topic] = _POSE if topic == "/vessel/pose" else _template(topic, cols, keys)
         self._file.metadata(
             "seakeep.run",
             {
@@ -300,83 +242,44 @@ class McapRecorder(Recorder):
                 "attrs": json.dumps(header.attrs),
                 "config": json.dumps(header.config),
                 "version": seakeep.__version__,
+                "encoding": "protobuf",
             },
         )
-        # the header first (a file cut early still has it); then, once at t = 0, the hull mesh
-        # (Foxglove's 3D panel) and the run's notes (its Log panel)
+        self._once(header)
+
+    def _once(self, header: RunHeader) -> None:
+        """At t = 0: the hull mesh (Foxglove's 3D panel) and the run's notes (its Log panel)."""
         once = []
         if header.mesh is not None:
-            sid = self._file.schema("foxglove.SceneUpdate", json.dumps(_scene_update_schema()).encode())
-            once.append(
-                (self._file.channel("/vessel/hull", sid), json.dumps(_hull_scene(*header.mesh)).encode())
-            )
-        sid = self._file.schema("foxglove.Log", json.dumps(_log_schema()).encode())
-        log_ch = self._file.channel("/log", sid)
+            scene = foxglove_schema("SceneUpdate")
+            sid = self._file.schema("foxglove.SceneUpdate", descriptor_set(scene))
+            once.append((self._file.channel("/vessel/hull", sid), _hull_scene(scene, *header.mesh)))
+        log = foxglove_schema("Log")
+        log_ch = self._file.channel("/log", self._file.schema("foxglove.Log", descriptor_set(log)))
+        a = header.attrs
         lines = [
             (
-                2,
-                f"seakeep {seakeep.__version__}: {header.attrs.get('radiation_theory', '')} radiation, "
-                f"U = {header.attrs.get('forward_speed', float('nan')):.4g} m/s, dt = {header.dt:g} s",
+                log.INFO,
+                f"seakeep {seakeep.__version__}: {a.get('radiation_theory', '')} radiation, "
+                f"U = {a.get('forward_speed', float('nan')):.4g} m/s, dt = {header.dt:g} s",
             )
         ]
-        lines += [(3, note) for note in header.notes]
-        once += [
-            (
-                log_ch,
-                json.dumps(
-                    {
-                        "timestamp": {"sec": 0, "nsec": 0},
-                        "level": lvl,
-                        "message": text,
-                        "name": "seakeep",
-                        "file": "",
-                        "line": 0,
-                    }
-                ).encode(),
-            )
-            for lvl, text in lines
-        ]
+        lines += [(log.WARNING, note) for note in header.notes]
+        once += [(log_ch, log(level=lvl, message=m, name="seakeep").SerializeToString()) for lvl, m in lines]
         self._file.messages([c for c, _ in once], [0] * len(once), [m for _, m in once])
 
     def write(self, block: dict) -> None:
         t = np.asarray(block["time"], float)
         k = t.size
         ns = np.rint(t * 1e9).astype(np.int64)
-        dofs = self._header.dofs
-        ts = _reprs(t)  # once for every topic
-        per_topic = []
+        topics = []
         for topic, cid in self._channels.items():
             if topic == "/vessel/pose":
-                x = np.asarray(block["position"], float)
-                get = {
-                    d: x[:, dofs.index(d)] if d in dofs else np.zeros(k)
-                    for d in ("Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw")
-                }
-                vals = np.column_stack(
-                    (get["Surge"], get["Sway"], get["Heave"])
-                    + quaternion(get["Roll"], get["Pitch"], get["Yaw"])
-                )
-                strs = _reprs(vals)
-                w = vals.shape[1]
-                sec, nsec = (ns // 1_000_000_000).tolist(), (ns % 1_000_000_000).tolist()
-                tmpl = self._templates[topic]
-                per_topic.append(
-                    [(tmpl % (sec[i], nsec[i], *strs[i * w : (i + 1) * w])).encode() for i in range(k)]
-                )
+                topics.append((cid, frame_transforms(ns, _pose(block["position"], self._header.dofs))))
                 continue
-            vals = np.concatenate(
-                [np.asarray(block[c], float).reshape(k, -1) for c in TOPICS[topic][1]], axis=1
-            )
-            strs = _reprs(vals)
-            w = vals.shape[1]
-            tmpl = self._templates[topic]
-            per_topic.append([(tmpl % (ts[i], *strs[i * w : (i + 1) * w])).encode() for i in range(k)])
-        # sample by sample, every topic: the file is in time order
-        nch = len(per_topic)
-        ids = np.tile(np.array(list(self._channels.values()), np.uint16), k)
-        times = np.repeat(ns, nch)
-        payloads = [m for row in zip(*per_topic) for m in row]
-        self._file.messages(ids, times, payloads)
+            cols = [np.asarray(block[c], float).reshape(k, -1) for c in TOPICS[topic][1]]
+            topics.append((cid, self._layouts[topic].encode(np.concatenate([t[:, None], *cols], axis=1))))
+        self._file.samples(ns, topics)
 
     def finish(self, summary: dict) -> None:
         self._file.metadata(

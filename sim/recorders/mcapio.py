@@ -1,11 +1,13 @@
 """A fast MCAP writer for column blocks (the MCAP format, version 0: https://mcap.dev/spec).
 
-Why not the ``mcap`` package's ``Writer``: it builds every record in Python, ~35 µs a message,
-so a 600 s run at 100 Hz with five topics (300 000 messages) took 7.5 s to log against 1.5 s to
-simulate. Here a block of messages is packed at once — the 31-byte message headers as one numpy
-structured array, the JSON payloads by string templates over the floats' ``repr`` — and chunks
-are compressed with zstd, each followed by its message indexes; the summary (schemas, channels,
-statistics, chunk and metadata indexes, summary offsets) is written on :meth:`McapFile.close`.
+Why not the ``mcap`` package's ``Writer`` (~35 µs a message, built in Python) or the Foxglove
+SDK's (~8 µs a message, one Python call each; ``bench/logging_speed.py``): a 600 s run at 100 Hz
+has 420 000 messages, and its open-loop simulation takes 0.1 s. Here a block of samples is packed
+at once — the 31-byte message headers as one numpy structured array, the protobuf payloads as
+rows of bytes (:mod:`seakeep.sim.recorders.protowire`), all interleaved sample by sample with one
+fancy assignment — and chunks are compressed with zstd by a writer thread, each followed by its
+message indexes; the summary (schemas, channels, statistics, chunk and metadata indexes, summary
+offsets) is written on :meth:`McapFile.close`.
 Reading stays with the ``mcap`` package (:mod:`seakeep.sim.replay`), and the files are checked
 by three independent readers in the tests (mcap's, ``@mcap/core``'s, rerun's).
 
@@ -17,6 +19,7 @@ before the cut readable by a non-seeking reader.
 
 from __future__ import annotations
 
+import concurrent.futures
 import struct
 import zlib
 from pathlib import Path
@@ -71,19 +74,34 @@ class McapFile:
     library
         The Header's library string.
     chunk_size
-        Uncompressed bytes of messages per chunk; each full chunk is compressed, written and
-        flushed to the OS at once.
+        Uncompressed bytes of messages per chunk at most.
+    chunk_seconds
+        Log time a chunk spans at most [s]: each chunk is compressed, written and flushed to the
+        OS when it is full, so a killed run loses at most the chunk it was filling (and the two
+        that may wait for the writer thread).
     level
         zstd compression level.
+
+    Notes
+    -----
+    The chunks are compressed and written by one writer thread (zstd releases the GIL, so this
+    runs beside the simulation on a second core); every other record is written after the
+    chunks handed to it.
     """
 
-    def __init__(self, path, *, library: str, chunk_size: int = 1 << 20, level: int = 1):
+    def __init__(
+        self, path, *, library: str, chunk_size: int = 1 << 20, chunk_seconds: float = 2.0, level: int = 1
+    ):
         import zstandard  # the compressor, loaded when a file is written
 
         self._path = Path(path).resolve()  # the summary CRC reads the file back: not relative to a later cwd
         self._f = open(self._path, "wb")
         self._zstd = zstandard.ZstdCompressor(level=level)
         self._chunk_size = int(chunk_size)
+        self._chunk_ns = max(1, int(round(float(chunk_seconds) * 1e9)))
+        self._pool = concurrent.futures.ThreadPoolExecutor(max_workers=1, thread_name_prefix="mcap")
+        self._jobs: list = []
+        self._open_t0 = None
         self._pos = 0
         self._schemas: list[bytes] = []
         self._channels: list[bytes] = []
@@ -92,9 +110,7 @@ class McapFile:
         self._counts: dict[int, int] = {}
         self._seq: dict[int, int] = {}
         self._t0, self._t1 = None, None
-        self._pending: list[
-            tuple
-        ] = []  # (channel ids (k,), log times (k,), record bytes, record lengths (k,))
+        self._pending: list[tuple] = []  # (record bytes, channel ids, log times, offsets) of the open chunk
         self._pending_bytes = 0
         self._write(MAGIC + _record("header", _str("") + _str(library)))
 
@@ -103,7 +119,8 @@ class McapFile:
         self._pos += len(b)
 
     # -- schemas, channels, metadata -----------------------------------------------------
-    def schema(self, name: str, data: bytes, *, encoding: str = "jsonschema") -> int:
+    def schema(self, name: str, data: bytes, *, encoding: str = "protobuf") -> int:
+        self._drain()
         sid = len(self._schemas) + 1
         rec = _record(
             "schema",
@@ -113,7 +130,8 @@ class McapFile:
         self._write(rec)
         return sid
 
-    def channel(self, topic: str, schema_id: int, *, encoding: str = "json") -> int:
+    def channel(self, topic: str, schema_id: int, *, encoding: str = "protobuf") -> int:
+        self._drain()
         cid = len(self._channels) + 1
         rec = _record("channel", struct.pack("<HH", cid, schema_id) + _str(topic) + _str(encoding) + _map({}))
         self._channels.append(rec)
@@ -125,6 +143,7 @@ class McapFile:
     def metadata(self, name: str, data: dict) -> None:
         """A Metadata record ({str: str}), written at once (outside chunks)."""
         self._flush_chunk()
+        self._drain()
         rec = _record("metadata", _str(name) + _map(data))
         self._meta_index.append(
             _record("metadata_index", struct.pack("<QQ", self._pos, len(rec)) + _str(name))
@@ -134,80 +153,100 @@ class McapFile:
 
     # -- messages -------------------------------------------------------------------------
     def messages(self, channel_ids, log_times, payloads) -> None:
-        """Messages in the given order: ``channel_ids`` (k,), ``log_times`` (k,) [ns] (also the
-        publish times), ``payloads`` k byte strings."""
-        ch = np.asarray(channel_ids, np.uint16)
-        lt = np.asarray(log_times, np.uint64)
-        k = ch.size
-        lengths = np.fromiter(map(len, payloads), np.int64, count=k)
+        """A few messages in the given order: ``channel_ids`` (k,), ``log_times`` (k,) [ns] (also
+        the publish times), ``payloads`` k byte strings (the run's hull and notes)."""
+        for cid, t, data in zip(channel_ids, log_times, payloads):
+            self.samples(np.array([t], np.int64), [(int(cid), np.frombuffer(data, np.uint8)[None, :])])
+
+    def samples(self, log_times, topics) -> None:
+        """k samples, a message on each topic per sample, written sample by sample (time order):
+        ``log_times`` (k,) [ns] (also the publish times) and ``topics`` [(channel id, payloads
+        (k, W) uint8)], one width W per topic. The records of a sample are one row of a (k, ΣW')
+        array, so the block is written as that array's bytes. A chunk is closed when it spans
+        ``chunk_seconds`` of log time or holds ``chunk_size`` bytes."""
+        lt = np.asarray(log_times, np.int64)
+        k, head = lt.size, _MSG.itemsize
+        if not k:
+            return
+        widths = np.array([head + rows.shape[1] for _, rows in topics], np.int64)
+        starts = np.concatenate([[0], np.cumsum(widths)[:-1]])
+        total = int(widths.sum())
+        mat = np.empty((k, total), np.uint8)
         hdr = np.empty(k, _MSG)
-        hdr["op"] = _OP["message"]
-        hdr["len"] = lengths + 22
-        hdr["ch"] = ch
-        seq = np.empty(k, np.uint32)
-        for c in np.unique(ch):
-            sel = ch == c
-            n = int(sel.sum())
-            seq[sel] = np.arange(self._seq[int(c)], self._seq[int(c)] + n, dtype=np.uint32)
-            self._seq[int(c)] += n
-            self._counts[int(c)] += n
-        hdr["seq"] = seq
-        hdr["log"] = lt
-        hdr["pub"] = lt
-        hb = hdr.tobytes()
-        size = _MSG.itemsize
-        rec_len = lengths + size
-        # cut the batch where the open chunk fills up: a chunk ends with the message that fills it
-        csum = np.cumsum(rec_len)
-        start = 0
-        while start < k:
-            base = int(csum[start - 1]) if start else 0
-            room = self._chunk_size - self._pending_bytes
-            stop = min(int(np.searchsorted(csum, base + room, side="left")) + 1, k)
-            body = b"".join([hb[i * size : (i + 1) * size] + payloads[i] for i in range(start, stop)])
-            self._pending.append((ch[start:stop], lt[start:stop], body, rec_len[start:stop]))
-            self._pending_bytes += len(body)
-            if self._pending_bytes >= self._chunk_size:
+        hdr["op"], hdr["log"], hdr["pub"] = _OP["message"], lt, lt
+        for (cid, rows), a, w in zip(topics, starts, widths):
+            hdr["len"], hdr["ch"] = w - 9, cid
+            hdr["seq"] = self._seq[cid] + np.arange(k)
+            self._seq[cid] += k
+            self._counts[cid] += k
+            mat[:, a : a + head] = hdr.view(np.uint8).reshape(k, head)
+            mat[:, a + head : a + w] = rows
+        ids = np.tile(np.array([c for c, _ in topics], np.uint16), k)
+        rows_at = np.arange(k, dtype=np.int64) * total
+        offsets = (rows_at[:, None] + starts[None, :]).ravel()
+        self._append(mat.reshape(-1), ids, np.repeat(lt, len(topics)), offsets, lt, rows_at)
+
+    def _append(self, buf, ids, times, offsets, sample_t, sample_start) -> None:
+        """Add records to the open chunk, closing chunks at sample boundaries as they fill."""
+        k, a = sample_t.size, 0
+        per = ids.size // k
+        while a < k:
+            if self._open_t0 is not None and sample_t[a] >= self._open_t0 + self._chunk_ns:
                 self._flush_chunk()
-            start = stop
+            if self._open_t0 is None:
+                self._open_t0 = int(sample_t[a])
+            b = int(np.searchsorted(sample_t, self._open_t0 + self._chunk_ns, side="left"))
+            room = self._chunk_size - self._pending_bytes
+            b = max(a + 1, min(b, int(np.searchsorted(sample_start, sample_start[a] + room, side="left"))))
+            b0, b1 = int(sample_start[a]), (int(sample_start[b]) if b < k else buf.size)
+            m = slice(a * per, b * per)
+            self._pending.append((buf[b0:b1], ids[m], times[m], offsets[m] - b0))
+            self._pending_bytes += b1 - b0
+            if b < k or self._pending_bytes >= self._chunk_size:
+                self._flush_chunk()
+            a = b
 
     def _flush_chunk(self) -> None:
+        """Hand the open chunk to the writer thread (at most two waiting: bounded memory)."""
         if not self._pending:
             return
-        ch = np.concatenate([p[0] for p in self._pending])
-        lt = np.concatenate([p[1] for p in self._pending])
-        records = b"".join(p[2] for p in self._pending)
-        lengths = np.concatenate([p[3] for p in self._pending])
-        self._pending, self._pending_bytes = [], 0
-        offsets = np.concatenate([[0], np.cumsum(lengths)[:-1]]).astype(np.uint64)
+        pieces, self._pending, self._pending_bytes, self._open_t0 = self._pending, [], 0, None
+        while len(self._jobs) >= 2:
+            self._jobs.pop(0).result()
+        self._jobs.append(self._pool.submit(self._write_chunk, pieces))
+
+    def _write_chunk(self, pieces) -> None:
+        sizes = [p[0].size for p in pieces]
+        base = np.concatenate([[0], np.cumsum(sizes)[:-1]]).astype(np.int64)
+        ch = np.concatenate([p[1] for p in pieces])
+        lt = np.concatenate([p[2] for p in pieces]).astype(np.uint64)
+        offsets = np.concatenate([p[3] + b for p, b in zip(pieces, base)]).astype(np.uint64)
+        records = memoryview(np.concatenate([p[0] for p in pieces]))
         t0, t1 = int(lt.min()), int(lt.max())
         self._t0 = t0 if self._t0 is None else min(self._t0, t0)
         self._t1 = t1 if self._t1 is None else max(self._t1, t1)
         comp = self._zstd.compress(records)
-        chunk = _record(
-            "chunk",
-            struct.pack("<QQQI", t0, t1, len(records), zlib.crc32(records))
-            + _str("zstd")
-            + struct.pack("<Q", len(comp))
-            + comp,
-        )
+        head = struct.pack("<QQQI", t0, t1, len(records), zlib.crc32(records)) + _str("zstd")
+        head += struct.pack("<Q", len(comp))
         chunk_start = self._pos
-        self._write(chunk)
+        self._write(struct.pack("<BQ", _OP["chunk"], len(head) + len(comp)) + head)
+        self._write(comp)  # not copied into one record
+        chunk_len = self._pos - chunk_start
         index_start = self._pos
         index_offsets = {}
-        for c in np.unique(ch):
-            sel = ch == c
-            pairs = np.empty((int(sel.sum()), 2), np.uint64)
-            pairs[:, 0] = lt[sel]
-            pairs[:, 1] = offsets[sel]
-            body = pairs.astype("<u8").tobytes()
-            index_offsets[int(c)] = self._pos
-            self._write(_record("message_index", struct.pack("<HI", int(c), len(body)) + body))
+        order = np.argsort(ch, kind="stable")
+        ch_s, lt_s, off_s = ch[order], lt[order], offsets[order]
+        cuts = np.flatnonzero(np.diff(ch_s)) + 1
+        for sel in np.split(np.arange(ch_s.size), cuts):
+            c = int(ch_s[sel[0]])
+            body = np.column_stack([lt_s[sel], off_s[sel]]).astype("<u8").tobytes()
+            index_offsets[c] = self._pos
+            self._write(_record("message_index", struct.pack("<HI", c, len(body)) + body))
         offs = b"".join(struct.pack("<HQ", c, o) for c, o in index_offsets.items())
         self._chunk_index.append(
             _record(
                 "chunk_index",
-                struct.pack("<QQQQ", t0, t1, chunk_start, len(chunk))
+                struct.pack("<QQQQ", t0, t1, chunk_start, chunk_len)
                 + struct.pack("<I", len(offs))
                 + offs
                 + struct.pack("<Q", self._pos - index_start)
@@ -217,6 +256,12 @@ class McapFile:
         )
         self._f.flush()
 
+    def _drain(self) -> None:
+        """Wait for the chunks handed to the writer thread (re-raising its errors)."""
+        jobs, self._jobs = self._jobs, []
+        for j in jobs:
+            j.result()
+
     # -- the end ----------------------------------------------------------------------------
     def close(self) -> None:
         """Write the last chunk, DataEnd, the summary and the footer; close the file."""
@@ -224,6 +269,7 @@ class McapFile:
             return
         try:
             self._flush_chunk()
+            self._drain()
             self._write(_record("data_end", struct.pack("<I", 0)))
             summary_start = self._pos
             groups = []
@@ -267,4 +313,5 @@ class McapFile:
                 crc = zlib.crc32(r.read() + footer_head)
             self._write(footer_head + struct.pack("<I", crc) + MAGIC)
         finally:
+            self._pool.shutdown(wait=True, cancel_futures=True)
             self._f.close()

@@ -2,16 +2,17 @@
 
 Entities (timeline ``time``, ns of simulated time; units in each series' legend name):
 
-- ``motions/{position,velocity,acceleration,force}/<DOF>`` — scalars [m, rad, …];
+- ``motions/{position,velocity,acceleration,force}`` — a series per DOF [m, rad, …];
 - ``waves/elevation`` — η at the vessel-frame origin [m];
-- ``actuators/deflection/<input>``, ``controller/command/<input>`` [rad];
-- ``comfort/vertical_acceleration/<point>`` [m/s²]; ``reward/<term>`` (an env's runs);
+- ``actuators/deflection``, ``controller/command`` — a series per actuator input [rad];
+- ``comfort/vertical_acceleration`` — a series per point [m/s²]; ``reward`` (an env's runs);
 - ``world/vessel`` — the pose (heave as z, roll/pitch/yaw as a quaternion), with the hull mesh
   ``world/vessel/hull`` under it; ``world/waves`` — a 60 m × 30 m patch of the wave surface
   around the vessel at 4 Hz (vessel-frame x forward, z up);
 - ``config`` — the run's configuration (JSON) and ``summary`` — MSI and MSDV (Markdown).
 
-All time series go in with ``send_columns`` (a call per entity per block, not per sample). The
+All time series go in with ``send_columns`` (a call per entity per ``send_seconds`` of samples,
+not per sample). The
 default blueprint puts the 3D view beside grouped plots. The file gets its footer when the
 recording is disconnected (:meth:`RerunRecorder.close`), also after an exception.
 """
@@ -39,6 +40,35 @@ def _series_name(group: str, dof: str) -> str:
     if group == "force":
         return f"{dof} [{'N' if _UNITS.get(dof) == 'm' else 'N m'}]"
     return f"{dof} [{_UNITS.get(dof, '')}{_DERIV[group]}]"
+
+
+#: entity → the block column it plots
+_ENTITY_COLUMN = {
+    "motions/position": "position",
+    "motions/velocity": "velocity",
+    "motions/acceleration": "acceleration",
+    "motions/force": "force",
+    "waves/elevation": "wave_elevation",
+    "actuators/deflection": "actuator",
+    "controller/command": "command",
+    "comfort/vertical_acceleration": "vertical_acceleration",
+    "reward": "reward",
+}
+
+
+def _series(header: RunHeader) -> dict:
+    """{entity: the names (with units) of its series} of a run: one entity per group, a series
+    per DOF, actuator input, point or reward term."""
+    out = {f"motions/{g}": tuple(_series_name(g, d) for d in header.dofs) for g in _DERIV}
+    out["motions/force"] = tuple(_series_name("force", d) for d in header.dofs)
+    out["waves/elevation"] = ("elevation [m]",)
+    if header.actuator_inputs:
+        out["actuators/deflection"] = tuple(f"{a} deflection [rad]" for a in header.actuator_inputs)
+        out["controller/command"] = tuple(f"{a} command [rad]" for a in header.actuator_inputs)
+    out["comfort/vertical_acceleration"] = tuple(f"{p} [m/s^2]" for p in header.points)
+    if header.reward_terms:
+        out["reward"] = tuple(header.reward_terms)
+    return out
 
 
 def blueprint(header: RunHeader):
@@ -83,25 +113,38 @@ class RerunRecorder(Recorder):
         Start a viewer and stream to it.
     waves
         Log the wave-surface patch (default True when the sea is known).
+    send_seconds
+        Simulated time [s] of samples held before they are handed to rerun (default 10 s): fewer,
+        larger ``send_columns`` calls; memory bounded by this span.
 
     Notes
     -----
-    Writing a file, the blocks are handed to rerun when the run ends (also when it stops on an
-    exception): rerun's encoder working beside a controlled run's step loop slowed it by 60 %,
-    handed the data at the end 17 % (``bench/logging_speed.py``). Streaming to a viewer sends each
-    block at once. The crash-safe log is the MCAP one.
+    Each block is handed to rerun as it comes (``send_columns``); rerun encodes and writes it on
+    its own threads, so memory stays bounded and a file holds the run up to its last flush. A
+    run killed with SIGKILL leaves a file without its footer: rerun reads every complete chunk
+    of it (``tests/sim/test_log_faults.py``), but ``rerun rrd verify`` refuses it — use the MCAP
+    log when a run must survive a kill.
     """
 
-    def __init__(self, path=None, *, connect: str | None = None, spawn: bool = False, waves: bool = True):
+    def __init__(
+        self,
+        path=None,
+        *,
+        connect: str | None = None,
+        spawn: bool = False,
+        waves: bool = True,
+        send_seconds: float = 10.0,
+    ):
         if path is None and connect is None and not spawn:
             raise InputError(
                 "RerunRecorder needs a path to write, a viewer URL to connect to, or spawn=True."
             )
         self.path = None if path is None else Path(path)
         self.connect, self.spawn, self.waves = connect, bool(spawn), bool(waves)
+        self.send_seconds = float(send_seconds)
         self._rec = None
         self._next_wave = 0.0
-        self._held = []
+        self._held, self._held_n, self._patch = [], 0, None
 
     def start(self, header: RunHeader) -> None:
         import rerun as rr
@@ -109,7 +152,8 @@ class RerunRecorder(Recorder):
         self._header = header
         import uuid
 
-        self._held, self._next_wave = [], 0.0
+        self._next_wave, self._held, self._held_n, self._patch = 0.0, [], 0, None
+        self._entities = _series(header)
         rec = rr.RecordingStream("seakeep", recording_id=f"seakeep-{uuid.uuid4()}")
         bp = blueprint(header)
         if self.path is not None:
@@ -131,24 +175,14 @@ class RerunRecorder(Recorder):
                 ),
                 static=True,
             )
-        for group in ("position", "velocity", "acceleration", "force"):
-            for dof in header.dofs:
-                rec.log(f"motions/{group}/{dof}", rr.SeriesLines(names=_series_name(group, dof)), static=True)
-        rec.log("waves/elevation", rr.SeriesLines(names="elevation [m]"), static=True)
-        for name in header.actuator_inputs:
-            rec.log(
-                f"actuators/deflection/{name}", rr.SeriesLines(names=f"{name} deflection [rad]"), static=True
-            )
-            rec.log(f"controller/command/{name}", rr.SeriesLines(names=f"{name} command [rad]"), static=True)
-        for p in header.points:
-            rec.log(f"comfort/vertical_acceleration/{p}", rr.SeriesLines(names=f"{p} [m/s^2]"), static=True)
-        for name in header.reward_terms:
-            rec.log(f"reward/{name}", rr.SeriesLines(names=name), static=True)
+        for entity, names in _series(header).items():
+            rec.log(entity, rr.SeriesLines(names=list(names)), static=True)
         rec.log("config", rr.TextDocument(json.dumps(header.config, indent=2, default=str)), static=True)
-        if self.waves and header.wave_field is not None:
+        if self.waves and header.wave_field is not None:  # the patch of sea around the vessel
             (x0, x1), (y0, y1), (nx, ny) = PATCH["x"], PATCH["y"], PATCH["n"]
             gx, gy = np.meshgrid(np.linspace(x0, x1, nx), np.linspace(y0, y1, ny), indexing="ij")
             self._grid = (gx.ravel(), gy.ravel())
+            self._patch = header.wave_field(*self._grid)
             i = np.arange(nx - 1)[:, None] * ny + np.arange(ny - 1)[None, :]
             i = i.ravel()
             tri = np.concatenate([np.stack([i, i + ny, i + ny + 1], 1), np.stack([i, i + ny + 1, i + 1], 1)])
@@ -161,58 +195,41 @@ class RerunRecorder(Recorder):
             )
 
     def write(self, block: dict) -> None:
-        if self.path is not None:  # a file: handed over at the end (see the class notes)
-            self._held.append(block)
-        else:
-            self._send(block)
+        """Hold the block; hand what is held to rerun once it spans ``send_seconds``."""
+        self._held.append(block)
+        self._held_n += len(block["time"])
+        if self._held_n * self._header.dt >= self.send_seconds:
+            self._send()
 
-    def _send(self, block: dict) -> None:
+    def _send(self) -> None:
         import rerun as rr
 
+        if not self._held:
+            return
+        held, self._held, self._held_n = self._held, [], 0
+        block = {k: np.concatenate([np.asarray(b[k], float) for b in held]) for k in held[0]}
         rec, h = self._rec, self._header
-        t = np.asarray(block["time"], float)
+        t = block["time"]
         ns = np.rint(t * 1e9).astype(np.int64)
         tcol = [rr.TimeColumn("time", duration=ns.astype("timedelta64[ns]"))]
-        for group in ("position", "velocity", "acceleration", "force"):
-            x = np.asarray(block[group], float)
-            for i, dof in enumerate(h.dofs):
-                rec.send_columns(
-                    f"motions/{group}/{dof}", indexes=tcol, columns=rr.Scalars.columns(scalars=x[:, i])
-                )
-        rec.send_columns(
-            "waves/elevation",
-            indexes=tcol,
-            columns=rr.Scalars.columns(scalars=np.asarray(block["wave_elevation"], float)),
-        )
-        for key, root in (("actuator", "actuators/deflection"), ("command", "controller/command")):
-            x = np.asarray(block[key], float)
-            for i, name in enumerate(h.actuator_inputs):
-                rec.send_columns(f"{root}/{name}", indexes=tcol, columns=rr.Scalars.columns(scalars=x[:, i]))
-        x = np.asarray(block["vertical_acceleration"], float)
-        for i, p in enumerate(h.points):
-            rec.send_columns(
-                f"comfort/vertical_acceleration/{p}",
-                indexes=tcol,
-                columns=rr.Scalars.columns(scalars=x[:, i]),
-            )
-        if "reward" in block:
-            x = np.asarray(block["reward"], float)
-            for i, name in enumerate(h.reward_terms):
-                rec.send_columns(f"reward/{name}", indexes=tcol, columns=rr.Scalars.columns(scalars=x[:, i]))
-        x = np.asarray(block["position"], float)
+        for entity, column in _ENTITY_COLUMN.items():
+            if entity in self._entities:
+                x = block[column].reshape(t.size, -1)
+                rec.send_columns(entity, indexes=tcol, columns=rr.Scalars.columns(scalars=x))
+        x = block["position"]
         get = {d: x[:, h.dofs.index(d)] if d in h.dofs else np.zeros(t.size) for d in _UNITS}
         trans = np.column_stack([get["Surge"], get["Sway"], get["Heave"]])
         quat = np.column_stack(quaternion(get["Roll"], get["Pitch"], get["Yaw"]))
         rec.send_columns(
             "world/vessel", indexes=tcol, columns=rr.Transform3D.columns(translation=trans, quaternion=quat)
         )
-        if self.waves and h.wave_field is not None:
+        if self._patch is not None:
             step = 1.0 / PATCH["rate"]
             tw = np.arange(max(self._next_wave, t[0]), t[-1] + 1e-9, step)
             if tw.size:
                 self._next_wave = tw[-1] + step
                 gx, gy = self._grid
-                eta = h.wave_field(tw, gx, gy)  # (F, V)
+                eta = self._patch(tw)  # (F, V)
                 verts = np.stack(
                     [np.broadcast_to(gx, eta.shape), np.broadcast_to(gy, eta.shape), eta], axis=-1
                 )
@@ -225,15 +242,10 @@ class RerunRecorder(Recorder):
                     ).partition([gx.size] * tw.size),
                 )
 
-    def _release(self) -> None:
-        held, self._held = self._held, []
-        for block in held:
-            self._send(block)
-
     def finish(self, summary: dict) -> None:
         import rerun as rr
 
-        self._release()
+        self._send()
         lines = ["| point | MSI [%] | MSDV [m/s^1.5] |", "|---|---|---|"]
         for p, a, b in zip(self._header.points, np.ravel(summary["msi"]), np.ravel(summary["msdv"])):
             lines.append(f"| {p} | {float(a):.3g} | {float(b):.3g} |")
@@ -248,7 +260,7 @@ class RerunRecorder(Recorder):
     def close(self) -> None:
         if self._rec is not None:
             try:
-                self._release()  # a run that stopped early keeps what it computed
+                self._send()  # a run that stopped early keeps what it computed
             finally:
                 self._rec.disconnect()  # flushes and writes the footer
                 self._rec = None

@@ -55,34 +55,91 @@ def test_mcap_round_trip_is_exact(logged):
 
 
 def test_the_file_is_self_describing_mcap(logged):
-    """Read with the mcap package's indexed reader: one JSON-schema channel per group and the
-    Foxglove pose, a message per sample on each, in time order, chunked and compressed, the
-    run's header in a metadata record."""
+    """Read with the mcap package's indexed reader and decoded by ``mcap-protobuf-support`` from
+    the file's own schemas (FileDescriptorSets): one protobuf channel per group and the official
+    Foxglove schemas, a message per sample on each, in time order, chunked and compressed, the
+    values the run's exactly, the units and signs in the schema, the run's header in metadata."""
+    from google.protobuf import descriptor_pb2
     from mcap.reader import make_reader
+    from mcap_protobuf.decoder import DecoderFactory
 
     run, path = logged
     with open(path, "rb") as f:
-        reader = make_reader(f)
+        reader = make_reader(f, decoder_factories=[DecoderFactory()])
         summary = reader.get_summary()
         topics = {c.topic: summary.schemas[c.schema_id] for c in summary.channels.values()}
         assert set(topics) == set(SAMPLED) | {"/vessel/hull", "/log"}
         assert topics["/vessel/pose"].name == "foxglove.FrameTransform"
         assert topics["/vessel/hull"].name == "foxglove.SceneUpdate" and topics["/log"].name == "foxglove.Log"
-        for sch in topics.values():
-            assert sch.encoding == "jsonschema" and "properties" in json.loads(sch.data)
+        assert all(s.encoding == "protobuf" for s in topics.values())
+        assert all(c.message_encoding == "protobuf" for c in summary.channels.values())
         counts = {summary.channels[c].topic: n for c, n in summary.statistics.channel_message_counts.items()}
         assert counts == {**{t: run.sizes["time"] for t in SAMPLED}, "/vessel/hull": 1, "/log": 1}
-        hull = [json.loads(m.data) for _, _, m in reader.iter_messages(topics=["/vessel/hull"])][0]
-        tri = hull["entities"][0]["triangles"][0]
-        assert hull["entities"][0]["frame_id"] == "vessel" and len(tri["indices"]) % 3 == 0
-        assert max(tri["indices"]) == len(tri["points"]) - 1
+        hull = [m for _, _, _, m in reader.iter_decoded_messages(topics=["/vessel/hull"])][0]
+        tri = hull.entities[0].triangles[0]
+        assert hull.entities[0].frame_id == "vessel" and len(tri.indices) % 3 == 0
+        assert max(tri.indices) == len(tri.points) - 1
         assert len(summary.chunk_indexes) > 1 and all(c.compression == "zstd" for c in summary.chunk_indexes)
-        times = [m.log_time for _, ch, m in reader.iter_messages(topics=["/motions"])]
+        msgs = list(reader.iter_decoded_messages(topics=["/motions", "/vessel/pose", "/comfort"]))
+        motions = [(m.log_time, d) for _, ch, m, d in msgs if ch.topic == "/motions"]
+        times = [t for t, _ in motions]
         assert times == sorted(times) and times[1] - times[0] == 50_000_000  # ns of simulated time
+        heave = np.array([d.position.Heave for _, d in motions])
+        np.testing.assert_array_equal(heave, run["position"].sel(dof="Heave").values)
+        np.testing.assert_array_equal([d.time for _, d in motions], run["time"].values)
+        bow = [d.vertical_acceleration.bow for _, ch, _, d in msgs if ch.topic == "/comfort"]
+        np.testing.assert_array_equal(bow, run["vertical_acceleration"].sel(point="bow").values)
+        poses = [(m.log_time, d) for _, ch, m, d in msgs if ch.topic == "/vessel/pose"]
+        assert all(d.timestamp.seconds * 10**9 + d.timestamp.nanos == t for t, d in poses)
+        np.testing.assert_array_equal([d.translation.z for _, d in poses], heave)
         meta = {m.name: m.metadata for m in reader.iter_metadata()}
         assert json.loads(meta["seakeep.run"]["header"])["dofs"] == ["Heave", "Pitch"]
-        desc = json.loads(topics["/motions"].data)["properties"]["position"]["description"]
-        assert "rad" in desc and "bow down" in desc  # units and signs in the schema
+        fds = descriptor_pb2.FileDescriptorSet.FromString(topics["/motions"].data)
+        docs = {tuple(loc.path): loc.leading_comments for loc in fds.file[0].source_code_info.location}
+        assert "rad" in docs[(4, 0, 2, 1)] and "bow down" in docs[(4, 0, 2, 1)]  # position: units and signs
+
+
+def test_the_message_layout_is_protobufs_own(logged):
+    """The numpy-built payloads are byte for byte what the protobuf runtime serialises for the
+    same values (the seakeep message with every field set, the Foxglove pose), and decode back."""
+    from google.protobuf import descriptor_pool, message_factory
+    from google.protobuf.descriptor_pb2 import FileDescriptorSet
+
+    from seakeep.sim.recorders.mcap import foxglove_schema
+    from seakeep.sim.recorders.protowire import FixedLayout, frame_transforms, seakeep_descriptor_set
+
+    fds = FileDescriptorSet.FromString(
+        seakeep_descriptor_set(
+            "Motions",
+            [("time", None), ("position", "Dofs"), ("force", "Dofs")],
+            {"Dofs": ("Heave", "Pitch")},
+            {},
+        )
+    )
+    pool = descriptor_pool.DescriptorPool()
+    pool.Add(fds.file[0])
+    cls = message_factory.GetMessageClass(pool.FindMessageTypeByName("seakeep.Motions"))
+    vals = np.random.default_rng(1).standard_normal((5, 5))
+    vals[2, 1:3] = 0.0  # explicit zeros: written all the same (proto3 parsers accept them)
+    rows = FixedLayout.of([(1, None), (2, 2), (3, 2)]).encode(vals)
+    for row, v in zip(rows, vals):
+        msg = cls.FromString(row.tobytes())
+        assert [msg.time, msg.position.Heave, msg.position.Pitch, msg.force.Heave, msg.force.Pitch] == list(v)
+        if np.all(v):
+            assert msg.SerializeToString() == row.tobytes()
+    np.testing.assert_array_equal(FixedLayout.of([(1, None), (2, 2), (3, 2)]).decode(rows), vals)
+    ns = np.array([0, 5, 127_000_000, 1_000_000_000, 129_999_999_999, 10_800_000_000_000, 2**63 - 1])
+    pose = np.random.default_rng(2).standard_normal((ns.size, 7))
+    rows = frame_transforms(ns, pose)  # one width for all: the Timestamp padded by an unknown field
+    ft = foxglove_schema("FrameTransform")
+    for row, t, p in zip(rows, ns, pose):
+        ref = ft(parent_frame_id="world", child_frame_id="vessel")
+        ref.timestamp.seconds, ref.timestamp.nanos = int(t // 10**9), int(t % 10**9)
+        ref.translation.x, ref.translation.y, ref.translation.z = p[:3]
+        ref.rotation.x, ref.rotation.y, ref.rotation.z, ref.rotation.w = p[3:]
+        got = ft.FromString(row.tobytes())
+        got.DiscardUnknownFields()  # the padding
+        assert got == ref and got.SerializeToString() == ref.SerializeToString()
 
 
 @pytest.mark.parametrize("fraction", [0.1, 0.33, 0.5, 0.77, 0.999])
@@ -137,7 +194,8 @@ def test_files_that_are_not_run_logs_are_refused_clearly(tmp_path):
 
 def test_foxgloves_reader_reads_the_file(logged):
     """@mcap/core (the reader Foxglove uses, installed from the npm registry by `npm ci`) finds
-    the same schemas, channels, counts and time order, and parses the payloads as JSON."""
+    the same schemas, channels, counts and time order, and decodes every payload with protobufjs
+    from the file's own schemas, as Foxglove does."""
     import shutil
     import subprocess
     from pathlib import Path
@@ -162,8 +220,11 @@ def test_foxgloves_reader_reads_the_file(logged):
     assert {s["name"] for s in rep["schemas"]} >= {"seakeep.Motions", "foxglove.FrameTransform"}
     assert rep["metadata"] == ["seakeep.run", "seakeep.summary"]
     assert int(rep["lastLogTime"]) == int(round(run["time"].values[-1] * 1e9))
-    first = rep["sample"]["/motions"][0]
-    assert first["position"]["Heave"] == run["position"].values[0, 0]
+    second = rep["sample"]["/motions"][1]
+    assert second["position"]["Heave"] == run["position"].values[1, 0] and second["time"] == 0.05
+    pose = rep["sample"]["/vessel/pose"][1]
+    assert pose["timestamp"] == {"seconds": 0, "nanos": 50_000_000} and pose["child_frame_id"] == "vessel"
+    assert pose["translation"]["z"] == run["position"].values[1, 0]
 
 
 _KILLED = """
@@ -251,14 +312,13 @@ def test_rrd_holds_every_sample_of_every_channel(recorded):
     run, folder = recorded
     n = run.sizes["time"]
     rows = _rrd_rows(folder / "run.rrd", "Scalars:scalars")
-    want = [
-        f"/motions/{g}/{d}"
-        for g in ("position", "velocity", "acceleration", "force")
-        for d in run["dof"].values
+    want = [f"/motions/{g}" for g in ("position", "velocity", "acceleration", "force")]
+    want += [
+        "/waves/elevation",
+        "/actuators/deflection",
+        "/controller/command",
+        "/comfort/vertical_acceleration",
     ]
-    want += ["/waves/elevation"] + [f"/actuators/deflection/{a}" for a in run["actuator_input"].values]
-    want += [f"/controller/command/{a}" for a in run["actuator_input"].values]
-    want += [f"/comfort/vertical_acceleration/{p}" for p in run["point"].values]
     assert dict(rows) == {e: n for e in want}
     assert _rrd_rows(folder / "run.rrd", "Transform3D:translation") == {"/world/vessel": n}
     assert _rrd_rows(folder / "run.rrd", "Mesh3D:vertex_positions") == {"/world/waves": 4 * 30 + 1}
@@ -279,13 +339,13 @@ def test_rrd_values_are_the_runs(recorded):
 
     run, folder = recorded
     store = RrdReader(str(folder / "run.rrd")).store().stream()
-    heave = [
+    pos = [
         c
         for c in store.filter(components="Scalars:scalars", is_static=False)
-        if c.entity_path == "/motions/position/Heave"
+        if c.entity_path == "/motions/position"
     ]
-    got = np.concatenate([np.asarray(c.to_record_batch().column("Scalars:scalars").flatten()) for c in heave])
-    np.testing.assert_array_equal(got, run["position"].sel(dof="Heave").values)
+    got = np.concatenate([np.asarray(c.to_record_batch().column("Scalars:scalars").flatten()) for c in pos])
+    np.testing.assert_array_equal(got.reshape(-1, run.sizes["dof"]), run["position"].values)
 
 
 def test_a_run_through_the_step_api_logs_as_simulate_does(logged, tmp_path):
@@ -424,6 +484,6 @@ def test_an_env_episode_log_converts_to_rerun_but_is_not_resimulated(tmp_path):
         env.step(np.zeros(2, np.float32))
     env.close()
     to_rerun(tmp_path / "episode_0000.mcap", tmp_path / "again.rrd")
-    assert _rrd_rows(tmp_path / "again.rrd", "Scalars:scalars")["/reward/reward"] == 41
+    assert _rrd_rows(tmp_path / "again.rrd", "Scalars:scalars")["/reward"] == 41
     with pytest.raises(LogFileError, match="without a seed"):
         resimulate(tmp_path / "episode_0000.mcap")

@@ -4,12 +4,15 @@
 // own TypeScript reader (@mcap/core McapIndexedReader), so a file that passes opens in
 // Foxglove too. Checks: summary/chunk indexes parse, zstd chunks decompress with valid
 // CRCs, every message is reachable, log times are non-decreasing per topic in log-time
-// order, metadata records are readable, and payloads parse as JSON.
+// order, metadata records are readable, and every payload decodes with protobufjs from the
+// file's own schema (a FileDescriptorSet), as Foxglove decodes protobuf channels.
 // Usage: node check_mcap.mjs FILE.mcap   -> one JSON object on stdout (exit 0),
 //        or {"error": "..."} on stdout (exit 1).
 import { open } from "node:fs/promises";
 import { McapIndexedReader } from "@mcap/core";
 import { decompress as zstdDecompress } from "fzstd";
+import protobuf from "protobufjs";
+import descriptor from "protobufjs/ext/descriptor/index.js";
 
 const SAMPLES_PER_TOPIC = 3;
 // IReadable for McapIndexedReader: offsets/sizes arrive as bigint; read must return
@@ -39,6 +42,17 @@ async function check(path) {
       decompressHandlers: { zstd: (buf, size) => zstdDecompress(buf, new Uint8Array(Number(size))) },
     });
     const topicOf = (id) => reader.channelsById.get(id).topic;
+    const types = new Map();
+    for (const ch of reader.channelsById.values()) {
+      const schema = reader.schemasById.get(ch.schemaId);
+      if (schema.encoding !== "protobuf") throw new Error(`${ch.topic}: schema encoding ${schema.encoding}`);
+      const root = protobuf.Root.fromDescriptor(descriptor.FileDescriptorSet.decode(schema.data));
+      types.set(ch.id, root.lookupType(schema.name));
+    }
+    const decode = (msg) => {
+      const type = types.get(msg.channelId);
+      return type.toObject(type.decode(msg.data), { longs: Number, defaults: true });
+    };
     const messageCounts = {}, timeOrdered = {}, sample = {}, lastTime = {};
     let first, last;
     for (const ch of reader.channelsById.values()) {
@@ -51,8 +65,8 @@ async function check(path) {
       lastTime[topic] = msg.logTime;
       if (first === undefined || msg.logTime < first) first = msg.logTime;
       if (last === undefined || msg.logTime > last) last = msg.logTime;
-      if (sample[topic].length < SAMPLES_PER_TOPIC)
-        sample[topic].push(JSON.parse(new TextDecoder().decode(msg.data)));
+      const value = decode(msg); // every message decodes, not only the sampled ones
+      if (sample[topic].length < SAMPLES_PER_TOPIC) sample[topic].push(value);
     }
     const metadata = [];
     for await (const m of reader.readMetadata()) metadata.push(m.name);
