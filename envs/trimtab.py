@@ -8,13 +8,17 @@ copy i of a vector env is the single env with the same seed, step for step.
 
 from __future__ import annotations
 
+import math
+
 import gymnasium as gym
+import numpy as np
+from gymnasium.error import ResetNeeded
 
 from seakeep.envs.core import HEADINGS_DEG, RideCore, default_env_vessel
 from seakeep.envs.render import side_view
-from seakeep.errors import InputError
+from seakeep.errors import DimensionError, InputError
 
-__all__ = ["TrimTabEnv", "RideCore", "default_env_vessel", "HEADINGS_DEG"]
+__all__ = ["TrimTabEnv", "RideCore", "default_env_vessel", "check_action", "check_actions", "HEADINGS_DEG"]
 
 
 class TrimTabEnv(gym.Env):
@@ -29,6 +33,12 @@ class TrimTabEnv(gym.Env):
     ------------
     ``Box(-1, 1, (2,), float32)``: port and starboard tab commands. a ↦ δ_cmd = 7.5° + a·7.5°
     (0 … 15°, the bias half the range); the servo's lag and rate limit act on the command.
+    Any real dtype and array-like is taken (float32 or float64, a list, ints). Finite values
+    outside [-1, 1] are clipped to it (as gymnasium's LunarLander and BipedalWalker do), without
+    a warning; refused, before anything is stepped, with :class:`~seakeep.errors.InputError`:
+    NaN or ±inf, non-numbers (None, strings, objects), and with its subclass
+    :class:`~seakeep.errors.DimensionError` any shape but (2,) — a scalar included (not
+    broadcast; gymnasium's Pendulum and MountainCarContinuous do not take one either).
 
     Observation space
     -----------------
@@ -62,7 +72,9 @@ class TrimTabEnv(gym.Env):
     realization (γ 3.3, ``n_components`` = 100) from ``self.np_random``; ``options={"hs": …,
     "tp": …, "heading": …}`` fixes them. ``terminated`` on physical failure only (|pitch| >
     ``max_pitch_deg`` = 20°, or a non-finite state); truncation at 2400 steps (120 s) by the
-    registration.
+    registration. ``step`` after ``terminated`` (or before the first ``reset``) raises
+    :class:`gymnasium.error.ResetNeeded`, the error of gymnasium's ``OrderEnforcing``: call
+    ``reset()`` first. (After a truncation gymnasium's ``TimeLimit`` steps on, as for every env.)
 
     Arguments
     ---------
@@ -106,19 +118,127 @@ class TrimTabEnv(gym.Env):
         self.action_space = self.core.action_space
         self.render_mode = render_mode
         self.metadata = dict(self.metadata, render_fps=int(round(1.0 / self.core.dt)))
+        self._ended = "before the first reset()"  # None while an episode runs
 
     def reset(self, *, seed=None, options=None):
         super().reset(seed=seed)
         self.core.draw(0, self.np_random, options)
         self.core.reset([0])
+        self._ended = None
         return self.core.observe_one(), {**self.core.seas[0], "msi": 0.0}
 
     def step(self, action):
-        reward, terminated, info = self.core.step_one(action)
+        if self._ended is not None:
+            raise ResetNeeded(
+                f"TrimTabEnv.step() was called {self._ended}; call reset() first to start an episode."
+            )
+        reward, terminated, info = self.core.step_one(check_action(action, self.action_space))
         info.update(self.core.seas[0])
+        if terminated:
+            self._ended = (
+                f"after the episode terminated (at t = {float(self.core.sim.time[0]):.2f} s: pitch or roll "
+                "past its limit, or a non-finite state)"
+            )
         return self.core.observe_one(), reward, terminated, False, info
 
     def render(self):
         if self.render_mode != "rgb_array":
             return None
         return side_view(self.core, 0)
+
+
+# -- the actions the envs take (issue 20) ------------------------------------------------------
+#: dtype kinds of an action: bool, signed and unsigned integers, floats (as Box.contains casts them)
+_REAL = frozenset("biuf")
+_PAIR = (2,)  # the shape of the env's action space (port, starboard)
+
+
+def check_action(action, space) -> tuple:
+    """The single env's action as two floats (port, starboard), or :class:`InputError`.
+
+    Refused: anything that is not an array of real numbers of shape (2,) — a scalar
+    (not broadcast: gymnasium's own Box envs do not take one either), None, a string, shape (3,)
+    — (:class:`DimensionError` for a wrong shape) and NaN or ±inf. Finite values outside
+    [-1, 1] pass: :meth:`RideCore.command` clips them. ``space`` (the env's action space) is
+    named in the messages. About 1 µs on a (2,) array.
+    """
+    a = action if type(action) is np.ndarray else _as_array(action, space, "action")
+    if a.shape != _PAIR or a.dtype.kind not in _REAL:
+        _refuse(action, a, space, "action")
+    a0, a1 = a.tolist()  # Python floats (ints, bools): exactly float(a[0]), float(a[1])
+    if not (math.isfinite(a0) and math.isfinite(a1)):
+        _refuse(action, a, space, "action")
+    return a0, a1
+
+
+def check_actions(actions, space) -> np.ndarray:
+    """The vector env's actions as an array of ``space.shape`` (num_envs, 2), or
+    :class:`InputError` (:class:`DimensionError` for a wrong shape) naming the copies whose
+    row is NaN or ±inf — checked on the whole batch at once. Out-of-bounds values pass (clipped)."""
+    a = actions if type(actions) is np.ndarray else _as_array(actions, space, "actions")
+    # a NaN or ±inf makes the sum non-finite; a finite batch's sum is finite unless it overflows
+    # (values near the float's limit), which the exact test then clears: half np.isfinite(a).all()'s cost
+    if a.shape != space.shape or a.dtype.kind not in _REAL or not math.isfinite(a.sum()):
+        if a.shape != space.shape or a.dtype.kind not in _REAL or not np.isfinite(a).all():
+            _refuse(actions, a, space, "actions")
+    return a
+
+
+def _as_array(x, space, name) -> np.ndarray:
+    try:
+        return np.asarray(x)
+    except (TypeError, ValueError) as exc:  # ragged nested sequences, objects numpy refuses
+        raise InputError(
+            f"{name} must be an array of real numbers; got {_show(x)}, which numpy cannot make an array "
+            f"of ({exc}); {_want(space)}. Pass a numpy float array of shape {space.shape}."
+        ) from None
+
+
+def _want(space) -> str:
+    return (
+        f"expected an element of {space}: {space.shape[-1]} finite real numbers (port, starboard) per "
+        f"{'copy' if len(space.shape) > 1 else 'step'} in [-1, 1] (finite values outside are clipped)"
+    )
+
+
+def _show(x, a=None) -> str:
+    """What was received, briefly (``a``: its array, for the shape)."""
+    if isinstance(x, np.ndarray):
+        body = np.array2string(x, threshold=8, edgeitems=2, separator=", ", max_line_width=200)
+        return f"an array of shape {x.shape} and dtype {x.dtype}: {body.replace(chr(10), '')}"
+    text = repr(x)
+    shape = "" if a is None else f" (shape {a.shape}, dtype {a.dtype})"
+    return f"{type(x).__name__} {text if len(text) <= 60 else text[:57] + '...'}{shape}"
+
+
+def _refuse(x, a: np.ndarray, space, name: str):
+    """Raise the error that says what is wrong with ``x`` (``a`` its array)."""
+    want = _want(space)
+    example = f"np.zeros({space.shape}, np.float32)"
+    if a.dtype.kind not in _REAL:
+        raise InputError(
+            f"{name} must be real numbers; got {_show(x, a)}; {want}. "
+            f"Pass a numpy float array of shape {space.shape}, e.g. {example}."
+        )
+    if a.shape != space.shape:
+        fix = (
+            f"A scalar is not broadcast: pass np.full({space.shape}, value)."
+            if a.ndim == 0
+            else f"Pass an array of shape {space.shape}, e.g. {example}."
+        )
+        raise DimensionError(f"{name} must have shape {space.shape}; got {_show(x, a)}; {want}. {fix}")
+    bad = ~np.isfinite(a)
+    if a.ndim > 1:
+        rows = np.flatnonzero(bad.any(axis=1))
+        listed = ", ".join(str(i) for i in rows[:10]) + (", ..." if rows.size > 10 else "")
+        which = f"copy {listed}" if rows.size == 1 else f"{rows.size} copies ({listed})"
+        raise InputError(
+            f"{name} of {which} are not finite (NaN or inf): copy {rows[0]} has {a[rows[0]].tolist()}; "
+            f"{want}. Fix the policy's output for "
+            f"{'that copy' if rows.size == 1 else 'those copies'} (the batch was refused: no copy stepped)."
+        )
+    where = ", ".join(f"{name}[{i}] = {a[i]}" for i in np.flatnonzero(bad))
+    raise InputError(
+        f"{name} must be finite; got {_show(x, a)} ({where}); {want}. Fix the policy's output "
+        "(the env was not stepped)."
+    )

@@ -4,6 +4,12 @@ Gymnasium 1.x semantics: ``autoreset_mode`` NEXT_STEP — the step after a copy 
 truncated resets that copy (its action ignored; reward 0, terminated and truncated False) and
 returns its first observation. Copy i seeded with ``seed + i`` is the single env seeded so
 (:mod:`seakeep.envs.trimtab`: the same core), step for step.
+
+Stepping a copy that ended is thus its autoreset, not an error (the single env raises instead).
+The actions are checked as a whole batch (:func:`~seakeep.envs.trimtab.check_actions`, one
+vectorised test): a batch of another shape than (num_envs, 2), of non-numbers or with a NaN or
+±inf in any row — an autoresetting copy's row too, whose action is otherwise ignored — is refused
+before any copy steps, the error naming the copies; finite values outside [-1, 1] are clipped.
 """
 
 from __future__ import annotations
@@ -14,7 +20,7 @@ from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
 from seakeep.envs.core import RideCore
-from seakeep.envs.trimtab import TrimTabEnv
+from seakeep.envs.trimtab import TrimTabEnv, check_actions
 from seakeep.errors import InputError
 
 __all__ = ["TrimTabVectorEnv"]
@@ -26,6 +32,10 @@ class TrimTabVectorEnv(VectorEnv):
     Parameters: ``num_envs``, ``max_episode_steps`` (2400, as the registration's), and the
     single env's keyword arguments. ``infos`` are dicts of arrays with Gymnasium's ``_key``
     masks: ``accel_term``, ``rate_term``, ``a_w``, ``msi``, ``hs``, ``tp``, ``heading``.
+    Unlike the single env's, a step after a copy ended is no error: it autoresets the copy
+    (NEXT_STEP). Actions: a (num_envs, 2) batch, checked whole — a wrong shape, non-numbers or
+    a NaN or ±inf in any row (an autoresetting copy's too) are refused before any copy steps,
+    naming the copies; finite values outside [-1, 1] are clipped, as in the single env below.
     """
 
     metadata = {"render_modes": [], "autoreset_mode": AutoresetMode.NEXT_STEP}
@@ -68,7 +78,7 @@ class TrimTabVectorEnv(VectorEnv):
         return self.core.observe(), self._infos(np.ones(self.num_envs, bool), first=True)
 
     def step(self, actions):
-        actions = np.asarray(actions, float).reshape(self.num_envs, 2)
+        actions = np.asarray(check_actions(actions, self.action_space), float)
         resetting = self._autoreset.copy()
         reward, terminated, terms = self.core.step(actions)
         self._steps += 1

@@ -7,6 +7,7 @@ from pathlib import Path
 from types import SimpleNamespace
 
 import gymnasium as gym
+from gymnasium.error import ResetNeeded
 
 from seakeep.sim import McapRecorder, RerunRecorder, Sea, StepLog
 
@@ -46,10 +47,9 @@ class RerunLogging(gym.Wrapper):
             reward_terms=self.TERMS,
         )
 
-    def _add(self, action, reward=None, info=None):
-        core = self.env.unwrapped.core
-        s = core.sim
-        state = {
+    def _state(self) -> dict:
+        s = self.env.unwrapped.core.sim
+        return {
             "time": float(s.time[0]),
             "position": s.position[0].copy(),
             "velocity": s.velocity[0].copy(),
@@ -57,7 +57,9 @@ class RerunLogging(gym.Wrapper):
             "force": s.force[0].copy(),
             "actuators": [s.act[0].copy()],
         }
-        cmd = None if action is None else [core.command(action)[0]]
+
+    def _add(self, state, action, reward=None, info=None):
+        cmd = None if action is None else [self.env.unwrapped.core.command(action)[0]]
         rew = None if info is None else (reward, info["accel_term"], info["rate_term"])
         self._log.add(state, cmd, rew)
 
@@ -69,9 +71,13 @@ class RerunLogging(gym.Wrapper):
         return obs, info
 
     def step(self, action):
-        # row k: state k, the command applied from it, the reward that reached it (NaN at k = 0)
-        self._add(action, *self._last)
+        if self._log is None:  # after the episode's end (or before the first reset) nothing is logged
+            raise ResetNeeded("RerunLogging.step() was called with no episode open; call reset() first.")
+        # row k: state k, the command applied from it, the reward that reached it (NaN at k = 0);
+        # the row is written once the env took the action (it refuses invalid ones unstepped)
+        state = self._state()
         obs, reward, terminated, truncated, info = self.env.step(action)
+        self._add(state, action, *self._last)
         self._last = (reward, info)
         if terminated or truncated:
             self.close_episode()
@@ -79,7 +85,7 @@ class RerunLogging(gym.Wrapper):
 
     def close_episode(self):
         if self._log is not None:
-            self._add(None, *self._last)  # the last state: no command after it
+            self._add(self._state(), None, *self._last)  # the last state: no command after it
             self._log.close()
             self._log = None
 
