@@ -7,7 +7,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from seakeep.conventions import G, dof_indices, encounter_frequency
+from seakeep.conventions import G, dof_indices, encounter_frequency, froude_number
 from seakeep.errors import InputError, check_option
 from seakeep.hydro.dataset import ExcitationArrays, RadiationArrays, SectionArrays, hydro_dataset
 from seakeep.hydro.geometry import Hull, hydrostatics
@@ -21,10 +21,18 @@ from seakeep.hydro.twofive import (
 )
 from seakeep.hydro.twofive.validity import validity
 
-__all__ = ["solve", "THEORIES", "radiation_omega_grid"]
+__all__ = ["solve", "THEORIES", "radiation_omega_grid", "MAX_SECTION_BYTES", "MAX_SECTION_ENTRIES"]
 
 #: Theories of :func:`solve`.
 THEORIES = ("stf", "strip", "2.5d-linear")
+#: Limits of the 2D section problems :func:`solve` sets up, estimated before anything is allocated:
+#: the memory of the solver's largest block of work arrays [bytes] and the influence-matrix
+#: entries over all frequencies (stations × panels² × frequencies; 3–6 µs each, measured on 2 cores).
+MAX_SECTION_BYTES = 4 * 2**30
+MAX_SECTION_ENTRIES = 200_000_000
+_BYTES_PER_ENTRY = 320  # measured: section2d's blocks hold ~20 complex (S, W, M, M) work arrays
+_BLOCK_ENTRIES = 4_000_000  # section2d.solve_sections stacks frequencies into blocks this large
+_MAX_DIRECT = 32  # distinct frequencies solved directly (strip.section_solutions' max_direct)
 
 
 def _frequencies(name, values) -> np.ndarray:
@@ -47,8 +55,9 @@ def radiation_omega_grid(
     speed U (zero encounter frequencies, a ship riding with a wave, left out), with as many points
     as the wave grid and at least ``n_min``: the band the RAOs of that grid interpolate A, B in.
     """
+    _check_gravity(g)
     w0 = np.atleast_1d(np.asarray(wave_omega, dtype=float))
-    beta = np.atleast_1d(np.asarray(wave_direction, dtype=float))
+    beta = _headings(wave_direction)
     we = np.abs(encounter_frequency(w0[:, None], forward_speed, beta[None, :], g=g))
     we = we[we > 1e-6]
     return np.geomspace(min(w0.min(), we.min()), max(w0.max(), we.max()), max(w0.size, n_min))
@@ -106,6 +115,13 @@ def solve(
         The hydro dataset (``seakeep.hydro.dataset``); the hydrostatic stiffness is the buoyancy
         part (no mass is known here: ``rao`` adds the gravity terms).
 
+    Raises
+    ------
+    InputError
+        Before any work: g or rho not a finite number > 0, a heading beyond ±2π (degrees given
+        for radians), or 2D section problems estimated beyond :data:`MAX_SECTION_BYTES` or
+        :data:`MAX_SECTION_ENTRIES` (the message gives the estimate and what to lower).
+
     Examples
     --------
     The default vessel at Fn 0.6 in heave and pitch, by STF strip theory and by the 2.5D theory:
@@ -120,16 +136,18 @@ def solve(
     >>> bool((ds.radiation_damping.sel(influenced_dof="Heave", radiating_dof="Heave") > 0).all())
     True
     """
-    u, dofs, w = _check_inputs(theory, forward_speed, dofs, omega)
+    u, dofs, w = _check_inputs(hull, theory, forward_speed, dofs, omega)
+    _check_gravity(g)
+    _check_positive("rho", rho, "the water density, a finite number > 0 kg/m³ (sea water 1025, fresh 1000)")
     waves = _waves(wave_omega, wave_direction, u, g)
+    wet = hull.calm
+    x = wet.x
+    need = _section_omega([w] if theory != "2.5d-linear" else [], waves)
+    _check_section_grid(hull, need, u=u, g=g, n_panels=n_panels)
     from tqdm.auto import tqdm  # here: the tqdm package alone takes ~60 ms to import
 
     bar = tqdm(total=3 if waves else 2, desc=f"seakeep {theory}", disable=not progress, unit="stage")
-    wet = hull.calm
-    x = wet.x
-    sol = _section_solutions(
-        wet, [w] if theory != "2.5d-linear" else [], waves, rho=rho, g=g, n_panels=n_panels
-    )
+    sol = _section_solutions(wet, need, rho=rho, g=g, n_panels=n_panels)
     bar.update()
     march = (
         _march(hull, w, u, rho=rho, g=g, dofs=dofs, n_panels=n_panels) if theory == "2.5d-linear" else None
@@ -183,15 +201,89 @@ def solve(
     )
 
 
-def _section_solutions(wet, radiation_omega, waves, *, rho, g, n_panels):
-    """The 2D solutions the strip radiation (at ``radiation_omega``) and the excitation (at every
-    |ω_e|) need, or None when neither does (2.5D radiation without excitation)."""
+def _section_omega(radiation_omega, waves) -> np.ndarray | None:
+    """The distinct |ω| > 0 the 2D sections are solved at: the strip radiation's
+    (``radiation_omega``) and every |ω_e| of the excitation (None when neither needs them)."""
     need = list(radiation_omega) + ([np.abs(waves.encounter).ravel()] if waves else [])
     if not need:
         return None
-    need = np.concatenate(need)
+    need = np.unique(np.abs(np.concatenate(need)))
+    return need[need > 1e-6]
+
+
+def _section_solutions(wet, need, *, rho, g, n_panels):
+    """The 2D solutions at the frequencies ``need`` (:func:`_section_omega`), or None when
+    nothing needs them (2.5D radiation without excitation)."""
+    if need is None:
+        return None
     contours = [(s.y, s.z - s.waterline_z) for s in wet.sections]
-    return section_solutions(contours, need[need > 1e-6], rho=rho, g=g, n_panels=n_panels)
+    return section_solutions(contours, need, rho=rho, g=g, n_panels=n_panels, max_direct=_MAX_DIRECT)
+
+
+def _check_section_grid(hull, need, *, u, g, n_panels) -> None:
+    """Estimate the 2D section problems' size before any is allocated and refuse too large ones.
+
+    The section solver puts max(2, n_panels // 2, ⌈K b⌉) panels on each half-lid, K = ω_max²/g
+    at the highest frequency and b the largest waterline half-breadth, so that the lid resolves
+    the shortest wave: the panels M = n_panels + lid grow with ω_max², and at forward speed
+    ω_max = ω + ω² U/g (head seas) grows with U.
+    """
+    if need is None or need.size == 0:
+        return
+    wet = hull.calm
+    b = max(s.half_breadth for s in wet.sections)
+    kb = float(need.max()) ** 2 / g * b
+    lid = max(2, n_panels // 2, math.ceil(kb))
+    m, ns, nw = n_panels + lid, len(wet.sections), min(need.size, _MAX_DIRECT)
+    per_omega = ns * m * m
+    block = min(nw, max(1, _BLOCK_ENTRIES // per_omega)) * per_omega
+    est_bytes, entries = _BYTES_PER_ENTRY * block, nw * per_omega
+    if est_bytes <= MAX_SECTION_BYTES and entries <= MAX_SECTION_ENTRIES:
+        return
+    fn = froude_number(u, hull.length, g=g)
+    raise InputError(
+        f"the 2D section problems would need about {est_bytes / 2**30:.3g} GiB at once and "
+        f"{entries:.3g} matrix entries ({ns} stations x {m}² panels: {n_panels} on the body and {lid} "
+        f"on the lid for K b = {kb:.4g} at the highest |omega_e| = {float(need.max()):.4g} rad/s, x {nw} "
+        f"frequencies); the limits are {MAX_SECTION_BYTES / 2**30:g} GiB and {MAX_SECTION_ENTRIES:.3g} "
+        f"entries. The encounter frequency grows with the speed (omega_e = omega + omega² U/g in head "
+        f"seas): lower forward_speed (U = {u:.4g} m/s is Fn = {fn:.3g} on this {hull.length:.3g} m hull), "
+        "the highest wave or radiation frequency, or the number of stations."
+    )
+
+
+def _check_positive(name: str, value, expected: str) -> None:
+    """Refuse a physical constant that is not a finite number > 0 (a bool is not a number)."""
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        v = math.nan
+    if isinstance(value, bool) or not (math.isfinite(v) and v > 0):
+        raise InputError(f"{name} = {value!r}; expected {expected}.")
+
+
+def _check_gravity(g) -> None:
+    _check_positive(
+        "g",
+        g,
+        "the acceleration of gravity, a finite number > 0 m/s² (9.81 on Earth): the waves and the "
+        "encounter frequencies depend on it",
+    )
+
+
+def _headings(wave_direction) -> np.ndarray:
+    """Wave directions β [rad] as a 1-D array, refusing non-finite ones and |β| > 2π (degrees)."""
+    beta = np.atleast_1d(np.asarray(wave_direction, dtype=float))
+    if not np.all(np.isfinite(beta)):
+        raise InputError(f"wave_direction must be finite [rad]; got {beta.tolist()!r}.")
+    if beta.size and np.abs(beta).max() > 2 * math.pi:
+        bad = float(beta[np.argmax(np.abs(beta))])
+        raise InputError(
+            f"wave_direction = {bad:g} is beyond ±2π rad: headings are in radians (π = head seas); "
+            f"convert degrees with math.radians or numpy.radians ({bad:g} deg = "
+            f"{math.radians(bad):.6g} rad)."
+        )
+    return beta
 
 
 def _excitation(waves, loads) -> ExcitationArrays | None:
@@ -205,7 +297,12 @@ def _excitation(waves, loads) -> ExcitationArrays | None:
     )
 
 
-def _check_inputs(theory, forward_speed, dofs, omega):
+def _check_inputs(hull, theory, forward_speed, dofs, omega):
+    if not isinstance(hull, Hull):
+        raise InputError(
+            f"hull must be a seakeep.hydro.Hull; got {type(hull).__name__}: build one with "
+            "Hull.from_file(path), Hull.default() or Hull.wigley(...)."
+        )
     check_option("theory", theory, THEORIES)
     u = float(forward_speed)
     if not (math.isfinite(u) and u >= 0):
@@ -254,9 +351,7 @@ def _waves(wave_omega, wave_direction, u, g) -> _Waves | None:
     if wave_omega is None:
         return None
     w0 = _frequencies("wave_omega", wave_omega)
-    beta = np.atleast_1d(np.asarray(wave_direction, dtype=float))
-    if not np.all(np.isfinite(beta)):
-        raise InputError("wave_direction must be finite [rad].")
+    beta = _headings(wave_direction)
     return _Waves(omega=w0, direction=beta, encounter=encounter_frequency(w0[:, None], u, beta[None, :], g=g))
 
 

@@ -179,8 +179,7 @@ def _fit_order(
     target: _Target, data: RadiationData, asy: Asymptotics, n_pairs: int, iterations: int
 ) -> _Candidate:
     """Poles relocated from ``n_pairs`` starting pairs, kept stable with a margin, and residues."""
-    wb = data.omega[data.valid]
-    n = len(data.dofs)
+    wb, n = data.omega[data.valid], len(data.dofs)
     real, pairs = np.zeros(0), vf.initial_poles(wb[0], wb[-1], n_pairs)
     for _ in range(int(iterations)):
         real, pairs = vf.relocate_poles(target.s, target.h, target.weight, real, pairs)
@@ -275,11 +274,17 @@ def _report(ds, data, asy, best, fin: _Constrained, damping_inf, memory: StateSp
     )
 
 
-def _check_options(tol, max_order) -> None:
-    if not (0.0 < tol < 1.0):
-        raise InputError(f"tol is an R² in (0, 1); got {tol!r}.")
-    if int(max_order) < 2:
-        raise InputError(f"max_order must be >= 2; got {max_order!r}.")
+def _check_options(ds, tol, max_order) -> None:
+    if not isinstance(ds, xr.Dataset):
+        raise InputError(
+            f"fit_radiation needs a hydro dataset; got {' '.join(repr(ds).split())[:60]} ({type(ds).__name__}"
+            "): an xarray.Dataset with added_mass and radiation_damping on (omega, influenced_dof, "
+            "radiating_dof), as seakeep.hydro.solve(...) returns or seakeep.hydro.load(path) reads."
+        )
+    if isinstance(tol, bool) or not (isinstance(tol, (int, float, np.number)) and 0.0 < tol < 1.0):
+        raise InputError(f"tol is an R² in (0, 1), e.g. 0.999; got {tol!r}.")
+    if isinstance(max_order, bool) or not (isinstance(max_order, (int, float, np.number)) and max_order >= 2):
+        raise InputError(f"max_order must be a number of poles >= 2, e.g. 24; got {max_order!r}.")
 
 
 def fit_radiation(
@@ -295,7 +300,8 @@ def fit_radiation(
     Parameters
     ----------
     ds
-        Hydro dataset (any theory, or :func:`seakeep.hydro.hydro_dataset` from arrays).
+        Hydro dataset (any theory, or :func:`seakeep.hydro.hydro_dataset` from arrays); anything
+        else (None, a path: ``seakeep.hydro.load`` reads one) raises :class:`~seakeep.errors.InputError`.
     tol
         R² the added mass and damping of the model must reach on every diagonal entry over the
         valid band; the number of poles grows (one pair at a time) until they do.
@@ -333,7 +339,7 @@ def fit_radiation(
     >>> print(model.report.n_poles, f"{model.added_mass_inf[0, 0]:.2f}", model.report.max_pole_real < 0)
     2 5.00 True
     """
-    _check_options(tol, max_order)
+    _check_options(ds, tol, max_order)
     data = radiation_data(ds)
     asy = asymptotics(data)
     target = _memory_target(data, asy)
@@ -375,9 +381,7 @@ def _realize(real, pairs, coef, n) -> StateSpace:
     n states per pole (one per input): real pole a → ξ' = a ξ + u, y = c ξ; pair a = σ + iω with
     residue r = c1 + i c2 (the basis's coefficient pair means r/(s − a) + r̄/(s − ā)) → states
     (ξr, ξi): ξr' = σ ξr − ω ξi + u, ξi' = ω ξr + σ ξi, y = 2 (c1 ξr − c2 ξi)."""
-    blocks_a, blocks_b, blocks_c = [], [], []
-    eye = np.eye(n)
-    col = 0
+    blocks_a, blocks_b, blocks_c, eye, col = [], [], [], np.eye(n), 0
     cm = coef.reshape(-1, n, n)  # (N, n_out, n_in)
     for a in real:
         blocks_a.append(a * eye)

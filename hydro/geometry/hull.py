@@ -30,9 +30,12 @@ from seakeep.hydro.geometry import forms, hullfile
 from seakeep.hydro.geometry.section import HullOffsets, Section, station_label, validate_contour
 from seakeep.hydro.geometry.wetted import WettedHull, main_particulars
 
-__all__ = ["Hull"]
+__all__ = ["Hull", "MIN_HULL_SIZE"]
 
 _REL_TOL = 1e-9
+#: The smallest length (stern to bow) and height (keel to deck) of a hull [m]: smaller ones are
+#: mistakes of units, and their integrals underflow (a 1e-300 m hull has no volume).
+MIN_HULL_SIZE = 1e-3
 
 
 @dataclass(frozen=True)
@@ -75,6 +78,7 @@ class Hull:
                     "to the bow, each once."
                 )
             validate_contour(i, s.x, s.y, s.z, s.deck)
+        _check_size(secs)
 
     # ----------------------------------------------------------------- basic views
     @property
@@ -188,7 +192,19 @@ class Hull:
     def particulars(self) -> dict:
         """Main particulars at the calm waterline [SI]: length (waterline), beam, draft,
         displacement volume, block, midship, prismatic and waterplane coefficients."""
-        return main_particulars(self)
+        try:
+            p = main_particulars(self)
+            bad = ", ".join(
+                f"{k} = {v}" for k, v in p.items() if isinstance(v, float) and not math.isfinite(v)
+            )
+        except ZeroDivisionError:
+            bad = "a coefficient divides by zero"
+        if bad:
+            raise HullGeometryError(
+                f"hull {self.name!r}: the main particulars are not finite numbers ({bad}): the offsets "
+                "are too large or too small for floating point; give them in metres."
+            )
+        return p
 
     @property
     def length(self) -> float:
@@ -305,6 +321,18 @@ class Hull:
     def to_file(self, path) -> None:
         """Write the hull as a TOML offsets file that :meth:`from_file` reads back."""
         hullfile.write_hull(self, path)
+
+
+def _check_size(secs: tuple) -> None:
+    """Refuse a hull shorter or lower than :data:`MIN_HULL_SIZE` (its integrals would underflow)."""
+    z = np.concatenate([s.z for s in secs] + [[s.deck for s in secs]])
+    for what, size in (("long (stern to bow)", secs[-1].x - secs[0].x), ("high (keel to deck)", np.ptp(z))):
+        if not size >= MIN_HULL_SIZE:
+            raise HullGeometryError(
+                f"the hull is {size:.3g} m {what}; a hull must be at least {MIN_HULL_SIZE:g} m (1 mm) "
+                "long and high: give the offsets in metres (a hull file names its units, e.g. "
+                'units = "mm" in [hull]), or scale the hull up with Hull.scaled.'
+            )
 
 
 def _waterline_at(waterline, xs: np.ndarray) -> np.ndarray:

@@ -33,12 +33,15 @@ import numpy as np
 from seakeep.errors import HullFileError
 from seakeep.hydro.geometry.section import HullOffsets, Section, validate_contour
 
-__all__ = ["read_offsets", "write_hull", "FORMAT", "VERSION", "UNITS"]
+__all__ = ["read_offsets", "write_hull", "FORMAT", "VERSION", "UNITS", "MAX_FILE_BYTES"]
 
 FORMAT = "seakeep-hull"
 VERSION = 1
 #: Length units accepted in a hull file, with their size in metres.
 UNITS = {"m": 1.0, "cm": 0.01, "mm": 0.001, "ft": 0.3048}
+
+#: The largest hull file read [bytes]: TOML parsing alone takes about half a second per MB.
+MAX_FILE_BYTES = 128 * 2**20
 
 _TOP_KEYS = {"format", "version", "hull", "station"}
 _HULL_KEYS = {"name", "units", "x_positive", "z_reference", "draft", "transom"}
@@ -77,7 +80,8 @@ def read_offsets(path) -> HullOffsets:
     FileNotFoundError
         When there is no such file.
     HullFileError
-        For a file that is not TOML or does not follow the format (names the key or station).
+        For a directory, a file over :data:`MAX_FILE_BYTES`, a file that is not TOML or does not
+        follow the format (names the key, station and point; booleans and strings are not numbers).
     HullGeometryError
         For offsets that do not make a valid hull (names the station and the point).
     """
@@ -111,6 +115,18 @@ class _FileFrame:
 
 
 def _toml(path: Path) -> dict:
+    if path.is_dir():
+        raise HullFileError(
+            f"{path} is a directory, not a hull offsets file; give the path of the .toml file in it "
+            "(e.g. seakeep-demo/hull.toml)."
+        )
+    size = path.stat().st_size
+    if size > MAX_FILE_BYTES:
+        raise HullFileError(
+            f"{path} is {size / 2**20:.1f} MiB; hull files are read up to {MAX_FILE_BYTES / 2**20:g} MiB "
+            "(TOML parsing takes about half a second per MB): resample the stations to fewer points "
+            "(a few hundred per station describe any hull)."
+        )
     raw = path.read_bytes()
     try:
         return tomllib.loads(raw.decode("utf-8"))
@@ -202,13 +218,34 @@ def _station_x(w: str, st) -> float:
 
 
 def _points(w: str, pts) -> np.ndarray:
-    try:
-        arr = np.array(pts, dtype=float)
-    except (TypeError, ValueError):
-        raise HullFileError(f"{w}: points must be a list of [y, z] number pairs.") from None
-    if arr.ndim != 2 or arr.shape[1] != 2:
-        raise HullFileError(f"{w}: points must be a list of [y, z] pairs; got an array of shape {arr.shape}.")
-    return arr
+    """The (n, 2) [y, z] array of a station's points, each number checked by type: TOML's
+    ``true`` would otherwise be read as 1 and a string "0.5" as 0.5."""
+    if not isinstance(pts, list) or not pts:
+        raise HullFileError(
+            f"{w}: points = {_toml_repr(pts)}; expected a non-empty list of [y, z] pairs of numbers, "
+            "e.g. points = [[0.0, -1.0], [1.5, -0.9]]."
+        )
+    for j, pt in enumerate(pts):
+        if not (isinstance(pt, list) and len(pt) == 2):
+            raise HullFileError(
+                f"{w} point {j} is {_toml_repr(pt)}; points must be [y, z] pairs of numbers, "
+                "e.g. [1.5, -0.9]: give each point as two numbers in brackets."
+            )
+        for name, v in zip("yz", pt):
+            if type(v) not in (int, float):  # bool is a subclass of int: refused by the exact type
+                kind = "a boolean" if isinstance(v, bool) else f"a {type(v).__name__}"
+                raise HullFileError(
+                    f"{w} point {j} has {name} = {_toml_repr(v)}, {kind}; points must be [y, z] pairs of "
+                    "numbers (booleans and strings are not read as numbers): write the offset as a "
+                    "number in the file's units, e.g. 1.0."
+                )
+    return np.array(pts, dtype=float)
+
+
+def _toml_repr(v) -> str:
+    """A value as the file spells it (true/false, quoted strings), shortened for a message."""
+    text = str(v).lower() if isinstance(v, bool) else repr(v)
+    return text if len(text) <= 60 else text[:57] + "..."
 
 
 def _check_transom(where: str, hull: dict, sections: list) -> None:

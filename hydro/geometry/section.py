@@ -18,7 +18,21 @@ import numpy as np
 from seakeep.arrays import readonly
 from seakeep.errors import HullGeometryError, InputError
 
-__all__ = ["Section", "WettedSection", "HullOffsets", "validate_contour", "station_label", "resample_contour"]
+__all__ = [
+    "Section",
+    "WettedSection",
+    "HullOffsets",
+    "validate_contour",
+    "first_crossing",
+    "MAX_COORDINATE",
+    "station_label",
+    "resample_contour",
+]
+
+
+#: The largest |coordinate| [m] of a hull point, station or deck (10 km: beyond any ship, and the
+#: integrals of larger numbers overflow, 1e300 m gives a volume of NaN).
+MAX_COORDINATE = 1e4
 
 
 def station_label(i: int, x: float) -> str:
@@ -26,47 +40,113 @@ def station_label(i: int, x: float) -> str:
     return f"station {i} (x = {x:.6g} m)"
 
 
-def _first_crossing(py: np.ndarray, pz: np.ndarray):
+#: Pairs of segments :func:`first_crossing` tests at a time (bounds its memory, ~100 MB).
+_PAIR_CHUNK = 1 << 20
+
+
+def first_crossing(py, pz, *, pairwise_below: int = 64):
     """First pair (a, b), b >= a + 2, of polyline segments that intersect or touch, else None.
 
-    Vectorised orientation test over all segment pairs; collinear overlap counts as crossing.
+    The verdict and pair (the lexicographically first; segment a joins points a and a + 1) of an
+    orientation test of every pair (collinear overlap counts; tolerances 1e-12 of the contour's
+    size), testing only the pairs that pass within a cell of a grid of each other: cells of about
+    the median segment length (at least a quarter of the mean) make it O(n log n); segments of
+    very different lengths cost more, never more than the n²/2 pairs (in chunks of bounded memory).
+
+    Parameters
+    ----------
+    py, pz
+        (n,) finite polyline points [m] (a half-section contour from the keel).
+    pairwise_below
+        Below this many segments every pair is tested (cheaper for a few dozen).
+
+    Returns
+    -------
+    tuple of int or None
     """
-    p = np.column_stack([py, pz])
-    a0, a1 = p[:-1], p[1:]
-    n = len(a0)
+    p = np.column_stack([py, pz]).astype(float)
+    n = len(p) - 1
     if n < 3:
         return None
     scale = max(float(np.ptp(py)), float(np.ptp(pz)), 1e-300)
-    eps = 1e-12 * scale * scale
+    best = None
+    for a, b in [np.triu_indices(n, k=2)] if n < pairwise_below else _near_pairs(p, scale):
+        hit = _meets(p, a, b, scale)
+        if hit.any():
+            code = int(np.min(a[hit] * n + b[hit]))
+            best = code if best is None else min(best, code)
+    return None if best is None else divmod(best, n)
 
-    def orient(o, d, q):  # sign of cross(d - o, q - o) for o, d of shape (n, 1, 2), q of (1, n, 2)
-        v = (d[..., 0] - o[..., 0]) * (q[..., 1] - o[..., 1]) - (d[..., 1] - o[..., 1]) * (
-            q[..., 0] - o[..., 0]
-        )
+
+def _meets(p: np.ndarray, a: np.ndarray, b: np.ndarray, scale: float) -> np.ndarray:
+    """Whether segments a and b (index arrays) intersect or touch: orientation tests."""
+    eps, tol = 1e-12 * scale * scale, 1e-12 * scale
+    a0, a1, b0, b1 = p[a], p[a + 1], p[b], p[b + 1]
+
+    def orient(o, d, q):  # sign of cross(d - o, q - o), 0 within eps
+        v = (d[:, 0] - o[:, 0]) * (q[:, 1] - o[:, 1]) - (d[:, 1] - o[:, 1]) * (q[:, 0] - o[:, 0])
         return np.where(np.abs(v) <= eps, 0, np.sign(v))
 
-    def within(o, d, q):  # q inside the bounding box of segment od
-        lo, hi = np.minimum(o, d), np.maximum(o, d)
-        tol = 1e-12 * scale
-        return np.all((q >= lo - tol) & (q <= hi + tol), axis=-1)
+    def touches(o, d, q):  # q on segment od: collinear and inside its bounding box
+        inside = np.all((q >= np.minimum(o, d) - tol) & (q <= np.maximum(o, d) + tol), axis=-1)
+        return (orient(o, d, q) == 0) & inside
 
-    A0, A1 = a0[:, None, :], a1[:, None, :]
-    B0, B1 = a0[None, :, :], a1[None, :, :]
-    o1, o2 = orient(A0, A1, B0), orient(A0, A1, B1)
-    o3, o4 = orient(B0, B1, A0), orient(B0, B1, A1)
-    proper = (o1 * o2 < 0) & (o3 * o4 < 0)
-    touch = (
-        ((o1 == 0) & within(A0, A1, B0))
-        | ((o2 == 0) & within(A0, A1, B1))
-        | ((o3 == 0) & within(B0, B1, A0))
-        | ((o4 == 0) & within(B0, B1, A1))
+    proper = (orient(a0, a1, b0) * orient(a0, a1, b1) < 0) & (orient(b0, b1, a0) * orient(b0, b1, a1) < 0)
+    return proper | touches(a0, a1, b0) | touches(a0, a1, b1) | touches(b0, b1, a0) | touches(b0, b1, a1)
+
+
+def _near_pairs(p: np.ndarray, scale: float):
+    """(a, b) index arrays, b >= a + 2, in chunks: every pair of segments :func:`_meets` can find
+    meeting (they pass within ``reach``, ~2e-6 of the size, of each other), and few others.
+
+    Each segment is sampled at a spacing of at most h/2, h the cell size (> 2 reach): two segments
+    that meet have samples less than h apart, in the same or neighbouring cells."""
+    n = len(p) - 1
+    d = np.diff(p, axis=0)
+    length = np.hypot(d[:, 0], d[:, 1])
+    reach = 1e-5 * scale + 1e-14 * float(np.abs(p).max())
+    mean = float(length.mean())
+    h = max(min(float(np.median(length)), mean), 0.25 * mean, 4.0 * reach)  # <= 9 n samples
+    count = np.ceil(2.0 * length / h).astype(np.int64) + 1  # samples per segment, spacing <= h/2
+    seg = np.repeat(np.arange(n), count)
+    k = np.arange(seg.size) - np.repeat(np.cumsum(count) - count, count)
+    q = p[seg] + (k / np.repeat(np.maximum(count - 1, 1), count))[:, None] * d[seg]
+    cell = np.floor((q - p.min(axis=0)) / h).astype(np.int64) + 1
+    m = int(cell[:, 1].max()) + 2
+    key = cell[:, 0] * m + cell[:, 1]
+    order = np.lexsort((seg, key))
+    key, seg = key[order], seg[order]
+    keep = np.concatenate([[True], (np.diff(key) != 0) | (np.diff(seg) != 0)])
+    key, seg = key[keep], seg[keep]  # (cell, segment) entries, sorted by cell
+    for di, dj in ((0, 0), (0, 1), (1, -1), (1, 0), (1, 1)):  # each pair of neighbouring cells once
+        lo = np.searchsorted(key, key + di * m + dj, side="left")
+        cnt = np.searchsorted(key, key + di * m + dj, side="right") - lo
+        ends = np.cumsum(cnt)
+        cuts = np.searchsorted(ends, np.arange(_PAIR_CHUNK, int(ends[-1]), _PAIR_CHUNK), side="right")
+        for s, e in zip(np.concatenate([[0], cuts]), np.concatenate([cuts, [key.size]])):
+            c = cnt[s:e]
+            first = np.repeat(seg[s:e], c)
+            other = seg[np.repeat(lo[s:e], c) + np.arange(first.size) - np.repeat(np.cumsum(c) - c, c)]
+            a, b = np.minimum(first, other), np.maximum(first, other)
+            code = np.sort((a * n + b)[b - a >= 2])
+            code = code[np.diff(code, prepend=-1) != 0]  # each pair once
+            if code.size:
+                yield code // n, code % n
+
+
+def _check_magnitude(where: str, x: float, y: np.ndarray, z: np.ndarray, deck: float) -> None:
+    """Refuse coordinates beyond :data:`MAX_COORDINATE` (a mistake of units, or overflow later)."""
+    big = np.flatnonzero(np.maximum(np.abs(y), np.abs(z)) > MAX_COORDINATE)
+    if big.size:
+        what = f"{where} point {big[0]} has y = {y[big[0]]:.6g} m, z = {z[big[0]]:.6g} m"
+    elif max(abs(x), abs(deck)) > MAX_COORDINATE:
+        what = f"{where} has x = {x:.6g} m, deck = {deck:.6g} m"
+    else:
+        return
+    raise HullGeometryError(
+        f"{what}, beyond the {MAX_COORDINATE:g} m any hull coordinate may reach; give the offsets in "
+        'metres or say the file\'s units (a file in millimetres needs units = "mm" in [hull]).'
     )
-    ia, ib = np.triu_indices(n, k=2)
-    hit = (proper | touch)[ia, ib]
-    if not hit.any():
-        return None
-    k = int(np.flatnonzero(hit)[0])
-    return int(ia[k]), int(ib[k])
 
 
 def validate_contour(i: int, x: float, y: np.ndarray, z: np.ndarray, deck: float) -> None:
@@ -96,6 +176,7 @@ def validate_contour(i: int, x: float, y: np.ndarray, z: np.ndarray, deck: float
         )
     if not math.isfinite(deck):
         raise HullGeometryError(f"{where}: the deck height must be finite; got {deck}.")
+    _check_magnitude(where, x, y, z, deck)
     neg = np.flatnonzero(y < 0)
     if neg.size:
         j = int(neg[0])
@@ -122,7 +203,7 @@ def validate_contour(i: int, x: float, y: np.ndarray, z: np.ndarray, deck: float
         raise HullGeometryError(
             f"{where}: points {j} and {j + 1} coincide at ({y[j]:.6g}, {z[j]:.6g}); remove the duplicate."
         )
-    hit = _first_crossing(y, z)
+    hit = first_crossing(y, z)
     if hit is not None:
         a, b = hit
         raise HullGeometryError(

@@ -49,6 +49,10 @@ __all__ = [
 #: default vessel at zero trim: ζ_max from 0.39 T to 1.1 T and 8.4 T). Off until the surface is
 #: a grid the hull cuts through.
 STEADY_CORNER_GRADING = 1.0
+#: Limits of a march's free-surface panels (a cross-plane is a dense system, ~100 bytes an entry
+#: while built: 6000 panels take ~3.6 GB), steps and matrix entries built (steps × panels², some
+#: µs each), checked as the grid is laid out.
+MAX_SURFACE_PANELS, MAX_MARCH_STEPS, MAX_MARCH_ENTRIES = 6000, 100_000, 10**9
 
 
 @dataclass(frozen=True)
@@ -282,7 +286,15 @@ def surface_and_steps(
     # the waterline may move by half the first ungraded panel a step (the graded ones next to it
     # are interpolated between, as the hull widens, or extrapolated over, as it narrows)
     dx = settings.dx or min(*dx_limits, u * math.sqrt(offs[1] / (math.pi * g)), 0.5 * h0 / max(slope, 1e-12))
-    nsteps = max(2, int(math.ceil(length / dx)))
+    nsteps = max(2, math.ceil(length / dx)) if dx > 0 else math.inf
+    entries = (nsteps + 1) * (settings.n_body + offs.size - 1) ** 2
+    if nsteps > MAX_MARCH_STEPS or entries > MAX_MARCH_ENTRIES:
+        raise InputError(
+            f"the 2.5D march would take {nsteps:.4g} steps of dx = {dx:.3g} m over {length:.4g} m at U = "
+            f"{u:.4g} m/s with {offs.size - 1} surface panels, {entries:.3g} matrix entries; the limits are "
+            f"{MAX_MARCH_STEPS} steps and {MAX_MARCH_ENTRIES:.3g} entries: raise forward_speed, lower the "
+            "highest frequency or give MarchSettings(dx=..., fs_width=...)."
+        )
     xs = np.linspace(x_start, x_end, nsteps + 1)
     return SurfaceGrid(
         offsets=readonly(offs),
@@ -310,6 +322,12 @@ def fs_offsets(width, h0, hmax, growth, g, t_max, corner=1.0):
         h *= 1.25
     h = h0
     while d[-1] < width:
+        if len(d) > MAX_SURFACE_PANELS:
+            raise InputError(
+                f"the 2.5D march's free surface would need over {MAX_SURFACE_PANELS} panels (the limit) to "
+                f"reach {width:.4g} m, from {h0:.3g} m growing to {hmax:.3g} m (march time L/U = {t_max:.3g} "
+                "s): raise forward_speed, lower the highest frequency or set MarchSettings(fs_width=...)."
+            )
         d.append(d[-1] + h)
         reach = 8 * math.pi * d[-1] ** 2 / (g * t_max**2) / 10
         grow = growth if reach <= hmax else max(growth, 1.15)  # far out only long waves: grow faster
