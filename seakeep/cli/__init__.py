@@ -18,7 +18,10 @@ env
 demo
     The whole pipeline on the built-in vessel.
 
-:mod:`seakeep.cli.common` holds what several commands share, :mod:`seakeep.cli.main` the parser.
+:mod:`seakeep.cli.common` holds what several commands share (among it the checks of input and
+output paths every command makes before any work, and the NetCDF writer), :mod:`seakeep.cli.tomlcheck`
+the type-checked reading of TOML tables, :mod:`seakeep.cli.parser` the arguments and
+:mod:`seakeep.cli.main` the entry point.
 """
 
 from seakeep.cli.main import main

@@ -1,18 +1,30 @@
-"""What several commands share: the hull source options, the speed options, the logging sinks,
-number formatting and the summary of a run."""
+"""What several commands share: the checks of input and output paths made before any work, the
+NetCDF writer, the hull source options, the speed options, the logging sinks, number formatting
+and the summary of a run."""
 
 from __future__ import annotations
 
 import math
+import os
+import tempfile
+from pathlib import Path
 
 import numpy as np
 
+from seakeep import lazy
 from seakeep.conventions import froude_speed, knots_to_mps
 from seakeep.errors import InputError
 from seakeep.hydro import Hull, MassProperties, default_mass_properties
 from seakeep.sim import McapRecorder, RerunRecorder
 
+xr = lazy.module("xarray")
+
 __all__ = [
+    "check_outputs",
+    "check_output_path",
+    "check_input_file",
+    "check_netcdf_input",
+    "write_netcdf",
     "hull_from_args",
     "speed_from_args",
     "recorders",
@@ -21,6 +33,180 @@ __all__ = [
     "print_summary",
     "print_rao_peaks",
 ]
+
+
+#: A file name to suggest, per output option, when the path given is a folder.
+EXAMPLE_NAMES = {
+    "--output": "out.nc",
+    "--plot": "plot.png",
+    "--mcap": "run.mcap",
+    "--rrd": "run.rrd",
+    "--json": "results.json",
+}
+#: How to fix an unwritable path.
+_ELSEWHERE = "give a path in a folder you can write to"
+
+
+def check_outputs(args) -> None:
+    """Check, before any work, every output path the command was given: the options its parser
+    lists in ``output_options`` (files) and ``output_folders`` (see :func:`check_output_path`);
+    two options naming one file are refused too. Raises :class:`~seakeep.errors.InputError`."""
+    seen = {}
+    for flags, folder in (
+        (getattr(args, "output_options", ()), False),
+        (getattr(args, "output_folders", ()), True),
+    ):
+        for flag in flags:
+            value = getattr(args, flag.lstrip("-").replace("-", "_"), None)
+            if value is None:
+                continue
+            option = "-o/--output" if flag == "--output" else flag
+            check_output_path(value, option, folder=folder)
+            key = os.path.realpath(value)
+            if key in seen:
+                raise InputError(
+                    f"{seen[key]} and {option} {value} name the same file; give each its own path."
+                )
+            seen[key] = f"{option} {value}"
+
+
+def check_output_path(path, option: str, *, folder: bool = False) -> Path:
+    """``path``, checked as the output of ``option`` before any work is done.
+
+    A file path must not be a folder, and its folder must exist and let a file be created in it
+    (tried: a temporary file is made there and removed at once, since permission bits do not tell,
+    e.g. for root or in ``/proc``); an existing file must be writable. With ``folder``, ``path`` is a
+    folder that exists or will be made: it must not be a file, and its nearest existing parent must
+    be a writable folder. Raises :class:`~seakeep.errors.InputError` saying what is wrong and how
+    to fix it.
+    """
+    text = os.fspath(path)
+    if not text.strip():
+        raise InputError(f"{option} got an empty path; give a {'folder' if folder else 'file'} name.")
+    p = Path(text)
+    if folder:
+        return _check_output_folder(p, option)
+    if p.is_dir():
+        example = EXAMPLE_NAMES.get(option.split("/")[-1], "out")
+        raise InputError(
+            f"{option} {text} is a folder; expected a file path: give a file name in it, "
+            f"e.g. {option.split('/')[0]} {p / example}."
+        )
+    parent = p.parent
+    if not parent.exists():
+        raise InputError(
+            f"{option} {text}: the folder {parent} does not exist; create it first (mkdir -p {parent}) "
+            "or give a path in an existing folder."
+        )
+    if not parent.is_dir():
+        raise InputError(f"{option} {text}: {parent} is not a folder; {_ELSEWHERE}.")
+    if p.exists() and not os.access(p, os.W_OK):
+        raise InputError(
+            f"{option} {text} exists and cannot be overwritten (no write permission); {_ELSEWHERE}."
+        )
+    _try_writing_in(parent, option, text)
+    return p
+
+
+def _check_output_folder(p: Path, option: str) -> Path:
+    if p.exists() and not p.is_dir():
+        raise InputError(f"{option} {p} is a file; expected a folder (made if missing): give a folder path.")
+    base = p
+    while not base.exists() and base != base.parent:
+        base = base.parent
+    if not base.is_dir():
+        raise InputError(f"{option} {p}: {base} is a file, not a folder; give a folder path.")
+    _try_writing_in(base, option, str(p))
+    return p
+
+
+def _try_writing_in(folder: Path, option: str, text: str) -> None:
+    try:
+        fd, name = tempfile.mkstemp(prefix=".seakeep-write-test-", dir=folder)
+    except OSError as err:
+        raise InputError(
+            f"{option} {text}: cannot create a file in {folder} ({err.strerror}); {_ELSEWHERE}."
+        ) from None
+    os.close(fd)
+    os.unlink(name)
+
+
+def check_input_file(path, what: str, hint: str = "") -> Path:
+    """``path`` as a readable file (not a folder), else :class:`~seakeep.errors.InputError`;
+    ``what`` names it ("the configuration"), ``hint`` says where such a file comes from."""
+    p = Path(path)
+    fix = f" ({hint})" if hint else ""
+    if not p.exists():
+        raise InputError(f"{what} {path}: no such file; check the path{fix}.")
+    if p.is_dir():
+        raise InputError(f"{what} {path} is a folder; expected a file: give the file itself{fix}.")
+    if not os.access(p, os.R_OK):
+        raise InputError(f"{what} {path} cannot be read (no read permission).")
+    return p
+
+
+_NETCDF3 = (b"CDF\x01", b"CDF\x02", b"CDF\x05")
+_HDF5 = b"\x89HDF\r\n\x1a\n"
+#: what reading a damaged NetCDF file raises (xarray's and scipy's readers)
+_READ_ERRORS = (ValueError, TypeError, IndexError, KeyError, OSError, OverflowError, EOFError)
+
+
+def check_netcdf_input(path, what: str, hint: str) -> Path:
+    """``path`` as a NetCDF file that opens (its header and the layout of its variables are read;
+    a truncated or damaged file fails here), else :class:`~seakeep.errors.InputError` naming it as
+    ``what`` and saying (``hint``) how such a file is written."""
+    p = check_input_file(path, what, hint)
+    with open(p, "rb") as f:
+        head = f.read(8)
+    if not head:
+        raise InputError(f"{what} {path} is empty (0 bytes); expected a NetCDF file ({hint}).")
+    if head[:4] not in _NETCDF3 and head != _HDF5:
+        raise InputError(
+            f"{what} {path} is not a NetCDF file (it starts with {head!r}; NetCDF-3 files start with "
+            f"b'CDF', NetCDF-4 files with {_HDF5!r}); {hint}."
+        )
+    try:
+        xr.open_dataset(p).close()
+    except _READ_ERRORS as err:
+        why = (
+            "a NetCDF-4 (HDF5) file, which the installed engines cannot read (install h5netcdf or netCDF4)"
+            if head == _HDF5
+            else "it may be truncated or damaged"
+        )
+        msg = str(err) if len(str(err)) <= 160 else str(err)[:157] + "..."
+        raise InputError(
+            f"{what} {path} is a NetCDF file that cannot be read ({type(err).__name__}: {msg}): {why}; "
+            f"write it again ({hint})."
+        ) from None
+    return p
+
+
+def write_netcdf(ds, path) -> str:
+    """Write the Dataset ``ds`` to ``path`` (NetCDF) so that ``xarray.open_dataset`` opens it
+    again; returns "" or a note, for the "wrote" line, of what was left out.
+
+    A NetCDF-3 file (the format of xarray's scipy engine, the only one installed) cannot hold a
+    dimension of length 0: its header gives the record (unlimited) dimension the length 0, so a
+    fixed dimension of length 0 is written without complaint and read back as the record dimension,
+    and a variable that has it second (``actuator`` (time, actuator_input) of a vessel without
+    actuators) makes the file unreadable. Variables on a zero-length dimension hold no values: they
+    are left out (on every engine, so that the files do not depend on what is installed), and the
+    attribute ``empty_variables`` lists them with their dimensions, e.g.
+    ``"actuator(time, actuator_input) command(time, actuator_input) actuator_input(actuator_input)"``.
+    """
+    empty = {d for d, n in ds.sizes.items() if n == 0}
+    dropped = [name for name, v in ds.variables.items() if empty & set(v.dims)]
+    out = ds
+    if dropped:
+        listed = " ".join(f"{n}({', '.join(ds.variables[n].dims)})" for n in dropped)
+        out = ds.drop_vars(dropped).assign_attrs(empty_variables=listed)
+    out.to_netcdf(path)
+    if not dropped:
+        return ""
+    return (
+        f" (without {', '.join(dropped)}: the dimension {', '.join(sorted(empty))} has length 0, which "
+        "NetCDF-3 cannot store; the attribute empty_variables lists them)"
+    )
 
 
 def hull_from_args(args):
@@ -42,7 +228,7 @@ def hull_from_args(args):
     elif args.journee:
         hull = Hull.journee_wigley(args.journee)
     else:
-        hull = Hull.from_file(args.file)
+        hull = Hull.from_file(check_input_file(args.file, "the hull offsets file", "docs/hull_format.md"))
     if args.vcg is not None:
         mass = MassProperties.from_displacement(hull, vcg=args.vcg, rho=args.rho)
     return hull, mass

@@ -1,21 +1,27 @@
 """The TOML configuration of ``seakeep simulate``, read into frozen config objects.
 
-Tables and keys (all optional but one speed):
+Tables and keys ([vessel] with one speed and [sea] are required, the rest optional):
 
 [vessel]
     ``fn`` | ``speed`` [m/s] | ``speed_kn`` (exactly one), ``theory`` ("2.5d-linear"), ``dofs``
     (["Heave", "Pitch"]), ``hull`` (an offsets file, relative to the config's folder) with ``vcg``
-    [m], ``course_keeping``.
+    [m], ``course_keeping`` [s].
 [sea]
-    ``kind`` ("jonswap", "pierson_moskowitz" or "regular"), ``hs`` [m], ``tp`` [s], ``gamma``,
-    ``direction_deg`` (180 = head seas), ``spreading``; a regular sea: ``amplitude`` [m], ``omega``
-    [rad/s].
+    ``kind`` ("jonswap", "pierson_moskowitz" or "regular"), ``hs`` [m] and ``tp`` [s] (required),
+    ``gamma`` (jonswap only), ``direction_deg`` (180 = head seas), ``spreading`` (the cos-2s
+    exponent; the vessel is then built with headings spanning the spread); a regular sea:
+    ``amplitude`` [m] and ``omega`` [rad/s] (required), ``direction_deg``.
 [run]
-    ``duration`` (600 s), ``dt`` (0.05 s), ``seed`` (1), ``n_components`` (200).
+    ``duration`` (600 s), ``dt`` (0.05 s), ``seed`` (1; an integer 0 ≤ seed ≤ 2**31 − 1),
+    ``n_components`` (200).
 [controller]
-    ``kind`` ("none" or "fixed"), ``deflection_deg`` (every actuator input held there).
+    ``kind`` ("none" or "fixed"), ``deflection_deg`` (kind "fixed": every actuator input held there).
 [outputs]
     ``points`` = {name = [x, y]} [m], ``variables`` (the run's variables to write).
+
+Types are checked, not coerced: a boolean is not a number, 3.5 is not an integer. Every problem
+of a file (a missing table or key, a wrong type, a value out of range, a key that the chosen kind
+does not use) is named in one :class:`~seakeep.errors.InputError`.
 """
 
 from __future__ import annotations
@@ -25,26 +31,107 @@ import tomllib
 from dataclasses import dataclass
 from pathlib import Path
 
-from seakeep.conventions import froude_speed, knots_to_mps
+from seakeep.cli.common import check_input_file
+from seakeep.cli.tomlcheck import (
+    BASE_KINDS,
+    TableReader,
+    distinct_strings,
+    is_int,
+    is_number,
+    is_point,
+    shown,
+    type_name,
+)
+from seakeep.conventions import DOF_NAMES, froude_speed, knots_to_mps
 from seakeep.errors import InputError
 
-__all__ = ["SimulationConfig", "VesselConfig", "SeaConfig", "RunConfig", "ControllerConfig", "OutputsConfig"]
+__all__ = [
+    "SimulationConfig",
+    "VesselConfig",
+    "SeaConfig",
+    "RunConfig",
+    "ControllerConfig",
+    "OutputsConfig",
+    "MAX_SEED",
+]
 
-KEYS = {
-    "vessel": {"fn", "speed", "speed_kn", "theory", "dofs", "hull", "vcg", "course_keeping"},
-    "sea": {"kind", "hs", "tp", "gamma", "direction_deg", "spreading", "amplitude", "omega"},
-    "run": {"duration", "dt", "seed", "n_components"},
-    "controller": {"kind", "deflection_deg"},
-    "outputs": {"points", "variables"},
+#: The largest seed: numpy's ``default_rng`` takes any integer ≥ 0, but the run's NetCDF-3 file
+#: (the format the installed engine writes) keeps ``seed`` as a 32-bit integer attribute.
+MAX_SEED = 2**31 - 1
+
+#: table -> key -> (kind, meaning, example value)
+SPEC = {
+    "vessel": {
+        "fn": ("positive", "the length Froude number", "0.57"),
+        "speed": ("positive", "the forward speed [m/s]", "10.0"),
+        "speed_kn": ("positive", "the forward speed [knots]", "20.0"),
+        "theory": ("text", 'the radiation theory ("2.5d-linear", "stf" or "strip")', '"2.5d-linear"'),
+        "dofs": ("dofs", f"the DOFs to simulate, of {', '.join(DOF_NAMES)}", '["Heave", "Pitch"]'),
+        "hull": ("text", "a hull offsets file, relative to the config's folder", '"hull.toml"'),
+        "vcg": ("number", "the height of G above the waterline [m]", "0.3"),
+        "course_keeping": ("positive", "the period of the course keeping in sway and yaw [s]", "20.0"),
+    },
+    "sea": {
+        "kind": ("text", 'the sea ("jonswap", "pierson_moskowitz" or "regular")', '"jonswap"'),
+        "hs": ("positive", "the significant wave height [m]", "2.0"),
+        "tp": ("positive", "the peak period [s]", "10.0"),
+        "gamma": ("gamma", "the JONSWAP peak enhancement", "3.3"),
+        "direction_deg": ("number", "the wave direction [deg], 180 = head seas", "180.0"),
+        "spreading": ("positive", "the cos-2s spreading exponent", "10.0"),
+        "amplitude": ("positive", "the amplitude of a regular wave [m]", "0.5"),
+        "omega": ("positive", "the frequency of a regular wave [rad/s]", "1.0"),
+    },
+    "run": {
+        "duration": ("positive", "the duration [s]", "600.0"),
+        "dt": ("positive", "the time step [s]", "0.05"),
+        "seed": ("seed", "the sea's random seed", "1"),
+        "n_components": ("count", "the number of wave components", "200"),
+    },
+    "controller": {
+        "kind": ("text", '"none" (actuators at rest) or "fixed"', '"fixed"'),
+        "deflection_deg": ("number", "the deflection every actuator input is held at [deg]", "5.0"),
+    },
+    "outputs": {
+        "points": ("points", "points {name = [x, y]} [m] for the accelerations", "{ bow = [16.0, 0.0] }"),
+        "variables": ("names", "the run's variables to write", '["position", "vertical_acceleration"]'),
+    },
 }
+KEYS = {table: set(keys) for table, keys in SPEC.items()}
+SPEED_KEYS = ("fn", "speed", "speed_kn")
 SEA_KINDS = ("regular", "jonswap", "pierson_moskowitz")
+#: the [sea] keys each kind uses
+SEA_KEYS = {
+    "regular": {"kind", "amplitude", "omega", "direction_deg"},
+    "jonswap": {"kind", "hs", "tp", "gamma", "direction_deg", "spreading"},
+    "pierson_moskowitz": {"kind", "hs", "tp", "direction_deg", "spreading"},
+}
 CONTROLLER_KINDS = ("none", "fixed")
+
+
+#: kind -> (test, what it expects): the common kinds and this file's own
+KINDS = {
+    **BASE_KINDS,
+    "gamma": (lambda v: is_number(v) and v >= 1, "a number >= 1 (1 is Pierson-Moskowitz)"),
+    "seed": (
+        lambda v: is_int(v) and 0 <= v <= MAX_SEED,
+        f"an integer 0 <= seed <= {MAX_SEED} (numpy's default_rng takes seeds >= 0; the run's NetCDF-3 "
+        "file keeps the seed as a 32-bit integer)",
+    ),
+    "dofs": (
+        lambda v: distinct_strings(v) and set(v) <= set(DOF_NAMES),
+        f"a non-empty list of distinct DOF names ({', '.join(DOF_NAMES)})",
+    ),
+    "points": (
+        lambda v: isinstance(v, dict) and len(v) > 0 and all(is_point(p) for p in v.values()),
+        "a non-empty table of name = [x, y] (numbers)",
+    ),
+}
 
 
 @dataclass(frozen=True)
 class VesselConfig:
     """[vessel]: the speed as given (``speed_key`` one of "fn", "speed", "speed_kn"), the theory,
-    the DOFs, an optional hull file with the height of G, and the course-keeping stiffness."""
+    the DOFs, an optional hull file with the height of G, and the course-keeping period [s]."""
 
     speed_key: str
     speed_value: float
@@ -73,14 +160,15 @@ class SeaConfig:
     hs: float | None = None
     tp: float | None = None
     gamma: float | None = None
-    spreading: object = None
+    spreading: float | None = None
     amplitude: float | None = None
     omega: float | None = None
 
 
 @dataclass(frozen=True)
 class RunConfig:
-    """[run]: duration [s], time step [s], seed and number of wave components."""
+    """[run]: duration [s], time step [s], seed (0 ≤ seed ≤ :data:`MAX_SEED`) and number of wave
+    components."""
 
     duration: float = 600.0
     dt: float = 0.05
@@ -117,89 +205,145 @@ class SimulationConfig:
 
     @classmethod
     def from_toml(cls, path) -> "SimulationConfig":
-        path = Path(path)
-        try:
-            cfg = tomllib.loads(path.read_text())
-        except tomllib.TOMLDecodeError as err:
-            raise InputError(f"{path}: not valid TOML ({err}).") from None
-        _check_keys(path, cfg)
-        return cls(
-            path=path,
-            vessel=_vessel(path, cfg.get("vessel", {})),
-            sea=_sea(path, cfg.get("sea", {})),
-            run=_run(cfg.get("run", {})),
-            controller=_controller(path, cfg.get("controller", {})),
-            outputs=_outputs(cfg.get("outputs", {})),
+        """Read and check a configuration file; raises :class:`~seakeep.errors.InputError` naming
+        every problem it has."""
+        path = check_input_file(
+            path, "the configuration", "a TOML file; seakeep simulate --help lists its tables"
         )
+        cfg = _parse(path)
+        _check_keys(path, cfg)
+        r = TableReader(cfg, SPEC, KINDS)
+        parts = dict(
+            vessel=_vessel(path, r),
+            sea=_sea(r),
+            run=_run(r),
+            controller=_controller(r),
+            outputs=_outputs(r),
+        )
+        if r.problems:
+            n = len(r.problems)
+            raise InputError(f"{path}: {n} problem{'s' if n > 1 else ''}: " + "; ".join(r.problems) + ".")
+        return cls(path=path, **parts)
+
+
+def _parse(path: Path) -> dict:
+    data = path.read_bytes()
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as err:
+        raise InputError(
+            f"{path}: not a text file (byte {data[err.start]:#04x} at offset {err.start} is not UTF-8); "
+            "give the TOML configuration (UTF-8 text; seakeep simulate --help lists its tables)."
+        ) from None
+    try:
+        return tomllib.loads(text)
+    except tomllib.TOMLDecodeError as err:
+        raise InputError(f"{path}: not valid TOML ({err}).") from None
 
 
 def _check_keys(path, cfg) -> None:
-    for table, keys in KEYS.items():
-        extra = set(cfg.get(table, {})) - keys
-        if extra:
-            raise InputError(f"{path}: unknown key(s) {sorted(extra)} in [{table}]; allowed: {sorted(keys)}.")
     extra = set(cfg) - set(KEYS)
     if extra:
         raise InputError(f"{path}: unknown table(s) {sorted(extra)}; allowed: {sorted(KEYS)}.")
+    for table, keys in KEYS.items():
+        if table in cfg and not isinstance(cfg[table], dict):
+            raise InputError(
+                f"{path}: {table} = {shown(cfg[table])} ({type_name(cfg[table])}) is not a table; "
+                f"write it as a table [{table}] with keys {sorted(keys)}."
+            )
+        extra = set(cfg.get(table, {})) - keys
+        if extra:
+            raise InputError(f"{path}: unknown key(s) {sorted(extra)} in [{table}]; allowed: {sorted(keys)}.")
 
 
-def _vessel(path, ves) -> VesselConfig:
-    given = [k for k in ("fn", "speed", "speed_kn") if k in ves]
-    if len(given) != 1:
-        raise InputError(f"{path}: give exactly one of fn, speed [m/s], speed_kn in [vessel]; got {given}.")
-    hull = None
-    if "hull" in ves:  # an offsets file (docs/hull_format.md), relative to the config's folder
-        hull = path.parent / ves["hull"]
-        if "vcg" not in ves:
-            raise InputError(f"{path}: a [vessel] hull needs vcg, the height of G above the waterline [m].")
-    return VesselConfig(
-        speed_key=given[0],
-        speed_value=float(ves[given[0]]),
-        theory=ves.get("theory", "2.5d-linear"),
-        dofs=tuple(ves.get("dofs", ("Heave", "Pitch"))),
-        hull=hull,
-        vcg=float(ves["vcg"]) if "vcg" in ves else None,
-        course_keeping=ves.get("course_keeping"),
-    )
-
-
-def _sea(path, sea) -> SeaConfig:
-    kind = sea.get("kind", "jonswap")
-    if kind not in SEA_KINDS:
-        raise InputError(f"{path}: [sea] kind must be regular, jonswap or pierson_moskowitz; got {kind!r}.")
-    direction = math.radians(float(sea.get("direction_deg", 180.0)))
-    if kind == "regular":
-        return SeaConfig(
-            kind=kind, direction=direction, amplitude=float(sea["amplitude"]), omega=float(sea["omega"])
+def _vessel(path: Path, r: TableReader) -> VesselConfig | None:
+    ves = r.table("vessel")
+    given = [k for k in SPEED_KEYS if k in ves]
+    if "vessel" not in r.cfg:
+        r.problems.append(
+            "missing table [vessel]; add it with one speed, e.g. [vessel] with fn = 0.57 (or speed [m/s], "
+            "speed_kn)"
         )
+    elif len(given) != 1:
+        r.problems.append(
+            f"[vessel] gives {'no speed' if not given else ' and '.join(given)}; give exactly one of fn, "
+            "speed [m/s], speed_kn (e.g. fn = 0.57)"
+        )
+    speeds = {k: r.get("vessel", k) for k in given}
+    hull = r.get("vessel", "hull")
+    if "hull" in ves and "vcg" not in ves:
+        r.problems.append("[vessel] hull needs vcg, the height of G above the waterline [m] (e.g. vcg = 0.3)")
+    if "hull" not in ves:
+        r.unused("vessel", ("vcg",), "without a hull file (the built-in vessel has its own mass)")
+    if hull is not None:
+        hull = path.parent / hull
+        if not hull.is_file():
+            why = "is a folder" if hull.is_dir() else "does not exist"
+            r.problems.append(
+                f"[vessel] hull = {shown(ves['hull'])}: {hull} {why}; give a hull offsets file "
+                "(a path relative to the config's folder)"
+            )
+    common = dict(
+        theory=r.get("vessel", "theory", "2.5d-linear"),
+        dofs=tuple(r.get("vessel", "dofs", ["Heave", "Pitch"])),
+        hull=hull,
+        vcg=r.get("vessel", "vcg"),
+        course_keeping=r.get("vessel", "course_keeping"),
+    )
+    if len(given) != 1 or speeds[given[0]] is None:
+        return None
+    return VesselConfig(speed_key=given[0], speed_value=float(speeds[given[0]]), **common)
+
+
+def _sea(r: TableReader) -> SeaConfig | None:
+    kind = r.get("sea", "kind", "jonswap")
+    if kind not in SEA_KINDS:
+        r.problems.append(f"[sea] kind = {shown(kind)} is not one of {', '.join(SEA_KINDS)}")
+        return None
+    needed = ("amplitude", "omega") if kind == "regular" else ("hs", "tp")
+    r.require("sea", needed)
+    r.unused("sea", set(SPEC["sea"]) - SEA_KEYS[kind], f'with kind = "{kind}"')
+    values = {k: r.get("sea", k) for k in SEA_KEYS[kind] - {"kind", "direction_deg"}}
+    direction = math.radians(r.get("sea", "direction_deg", 180.0))
+    if any(values[k] is None for k in needed):
+        return None
+    if kind == "jonswap" and values["gamma"] is None:
+        values["gamma"] = 3.3
     return SeaConfig(
-        kind=kind,
-        direction=direction,
-        hs=float(sea["hs"]),
-        tp=float(sea["tp"]),
-        gamma=float(sea.get("gamma", 3.3 if kind == "jonswap" else 1.0)),
-        spreading=sea.get("spreading"),
+        kind=kind, direction=direction, **{k: None if v is None else float(v) for k, v in values.items()}
     )
 
 
-def _run(run) -> RunConfig:
+def _run(r: TableReader) -> RunConfig:
+    duration = r.get("run", "duration", 600.0)
+    dt = r.get("run", "dt", 0.05)
+    if dt > duration:
+        r.problems.append(f"[run] dt = {dt} s is longer than duration = {duration} s; give dt <= duration")
     return RunConfig(
-        duration=float(run.get("duration", 600.0)),
-        dt=float(run.get("dt", 0.05)),
-        seed=int(run.get("seed", 1)),
-        n_components=int(run.get("n_components", 200)),
+        duration=float(duration),
+        dt=float(dt),
+        seed=r.get("run", "seed", 1),
+        n_components=r.get("run", "n_components", 200),
     )
 
 
-def _controller(path, ctl) -> ControllerConfig:
-    kind = ctl.get("kind", "none")
+def _controller(r: TableReader) -> ControllerConfig:
+    kind = r.get("controller", "kind", "none")
     if kind not in CONTROLLER_KINDS:
-        raise InputError(f"{path}: [controller] kind must be 'none' or 'fixed'; got {kind!r}.")
-    return ControllerConfig(kind=kind, deflection=math.radians(float(ctl.get("deflection_deg", 0.0))))
+        r.problems.append(f'[controller] kind = {shown(kind)} is not "none" or "fixed"; give one of them')
+        kind = None
+    elif kind == "none":
+        r.unused(
+            "controller", ("deflection_deg",), 'with kind = "none" (it is the deflection of kind = "fixed")'
+        )
+    deflection = math.radians(r.get("controller", "deflection_deg", 0.0))
+    return ControllerConfig(kind=kind or "none", deflection=deflection)
 
 
-def _outputs(out) -> OutputsConfig:
-    points = None
-    if "points" in out:
-        points = {str(k): (float(v[0]), float(v[1])) for k, v in out["points"].items()}
-    return OutputsConfig(points=points, variables=tuple(out["variables"]) if "variables" in out else None)
+def _outputs(r: TableReader) -> OutputsConfig:
+    points = r.get("outputs", "points")
+    variables = r.get("outputs", "variables")
+    return OutputsConfig(
+        points=None if points is None else {str(k): (float(v[0]), float(v[1])) for k, v in points.items()},
+        variables=None if variables is None else tuple(variables),
+    )

@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 
 import seakeep
-from seakeep.cli.common import print_rao_peaks, print_summary
+from seakeep.cli.common import check_outputs, print_rao_peaks, print_summary, write_netcdf
 from seakeep.cli.hull import print_report, report
 from seakeep.cli.hydro import hydro_run
 from seakeep.conventions import RHO_SEA, G, froude_speed, mps_to_knots
@@ -34,8 +34,10 @@ from seakeep.hydro.twofive import march_radiation, radiation_coefficients
 from seakeep.hydro.twofive.thin import impulsive_sway_mass
 from seakeep.retardation import fit_radiation
 from seakeep.retardation.plot import plot_fit
-from seakeep.sim import McapRecorder, RerunRecorder, Sea, default_vessel, simulate
+from seakeep.sim import McapRecorder, RerunRecorder, Sea, default_vessel, read_log, simulate
+from seakeep.sim.bounds import STEPS_REFUSED, STEPS_WARNED, energetic_encounter_frequency
 from seakeep.sim.vessel import DEFAULT_SCALE, cache_dir
+from seakeep.sim.waves import realize
 
 __all__ = ["run"]
 
@@ -44,6 +46,7 @@ FN = 0.57
 
 
 def run(args) -> int:
+    check_outputs(args)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     print(f"seakeep {seakeep.__version__} demo: the built-in fast vessel (scale {args.scale:g})")
@@ -223,8 +226,9 @@ def _simulation_stage(out):
         progress=True,
         recorders=[McapRecorder(out / "demo.mcap"), RerunRecorder(out / "demo.rrd")],
     )
-    run.to_netcdf(out / "demo.nc")
+    write_netcdf(run, out / "demo.nc")
     print_summary(run)
+    _read_back(run, out / "demo.mcap", sea, vessel)
     t0 = time.perf_counter()
     simulate(vessel, sea, duration=600.0, dt=0.05, seed=1)
     wall = time.perf_counter() - t0
@@ -237,6 +241,25 @@ def _simulation_stage(out):
         f"and {out / 'demo.rrd'} (open with: rerun {out / 'demo.rrd'})"
     )
     return vessel, sea
+
+
+def _read_back(run, path, sea, vessel) -> None:
+    """The log read back against the run, and the step against the sea (issue 20)."""
+    t0 = time.perf_counter()
+    back = read_log(path)
+    wall = time.perf_counter() - t0
+    same = all(np.array_equal(back[k].values, run[k].values) for k in run.data_vars)
+    mb = path.stat().st_size / 1e6
+    print(
+        f"  {path.name} read back: {back.sizes['time']} samples, every variable "
+        f"{'bit-identical' if same else 'DIFFERENT'} to the run, {mb:.1f} MB in {wall * 1e3:.0f} ms"
+    )
+    w99 = energetic_encounter_frequency(realize(vessel, sea, seed=1, n_components=200))
+    print(
+        f"  the step against the sea: 99 % of its variance below omega_e = {w99:.2f} rad/s, so dt 0.05 s is "
+        f"{2 * math.pi / (w99 * 0.05):.0f} steps a period (refused below {STEPS_REFUSED:g}, a warning below "
+        f"{STEPS_WARNED:g}: seakeep.sim.bounds.check_step)"
+    )
 
 
 def _ride_control_stage(vessel, sea) -> None:

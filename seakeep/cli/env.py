@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+from seakeep.cli.common import check_outputs
 from seakeep.envs.evaluate import evaluate, format_table
 from seakeep.errors import InputError
 
@@ -12,6 +13,7 @@ __all__ = ["run_evaluate"]
 
 
 def run_evaluate(args) -> int:
+    check_outputs(args)
     names = ["passive"] + (args.controller or ["pid", "lqr", "mpc"])
     if args.episodes < 1 or args.steps < 8:
         raise InputError(f"--episodes must be >= 1 and --steps >= 8; got {args.episodes}, {args.steps}.")

@@ -6,7 +6,7 @@ import json
 import math
 import sys
 
-from seakeep.cli.common import fmt, hull_from_args
+from seakeep.cli.common import check_outputs, fmt, hull_from_args
 from seakeep.hydro import hydrostatics
 from seakeep.hydro.plot import plot_hull
 
@@ -38,6 +38,7 @@ _UNITS = {
 
 
 def run(args) -> int:
+    check_outputs(args)
     hull, mass = hull_from_args(args)
     rep = report(hull, mass, rho=args.rho, g=args.g, heave=args.heave, pitch=math.radians(args.pitch_deg))
     if args.json:

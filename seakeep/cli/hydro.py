@@ -6,8 +6,9 @@ import math
 
 import numpy as np
 
-from seakeep.cli.common import hull_from_args, print_rao_peaks, speed_from_args
+from seakeep.cli.common import check_outputs, hull_from_args, print_rao_peaks, speed_from_args
 from seakeep.conventions import froude_number
+from seakeep.errors import InputError
 from seakeep.hydro import rao, solve, to_netcdf
 from seakeep.hydro.plot import plot_hydro
 from seakeep.hydro.solve import radiation_omega_grid
@@ -37,7 +38,19 @@ def hydro_run(
     return ds, (rao(ds, mass) if mass is not None else None)
 
 
+def _check_band(args) -> None:
+    """The wave band of the options, refused before the hull is solved when it is empty or reversed."""
+    lo, hi, n = args.omega_min, args.omega_max, args.n_omega
+    if n < 1 or not (math.isfinite(lo) and math.isfinite(hi) and 0 < lo <= hi):
+        raise InputError(
+            f"--omega-min {lo:g} --omega-max {hi:g} --n-omega {n}: expected 0 < omega-min <= omega-max "
+            "(as w sqrt(L/g)) and n-omega >= 1; e.g. --omega-min 1 --omega-max 4 --n-omega 40."
+        )
+
+
 def run(args) -> int:
+    check_outputs(args)
+    _check_band(args)
     hull, mass = hull_from_args(args)
     speed = speed_from_args(args, hull)
     ds, r = hydro_run(

@@ -13,7 +13,9 @@ __all__ = ["build_parser"]
 
 
 def build_parser() -> argparse.ArgumentParser:
-    """The ``seakeep`` parser; each command sets ``command_module`` and ``command_function``."""
+    """The ``seakeep`` parser; each command sets ``command_module`` and ``command_function``, and
+    ``output_options`` (the flags of its output files) or ``output_folders``, which
+    :func:`seakeep.cli.common.check_outputs` checks before the command does any work."""
     p = argparse.ArgumentParser(prog="seakeep", description="Seakeeping of fast ships in the time domain.")
     p.add_argument("--version", action="version", version=f"seakeep {seakeep.__version__}")
     sub = p.add_subparsers(dest="command", required=True)
@@ -45,7 +47,7 @@ def _hull(sub) -> None:
     h.add_argument("--pitch-deg", type=float, default=0.0, help="pitch [deg, positive bow down]")
     h.add_argument("--json", action="store_true", help="print JSON (SI) instead of a table")
     h.add_argument("--plot", metavar="OUT.png", help="draw the body plan, waterplane and profile")
-    h.set_defaults(command_module="seakeep.cli.hull", command_function="run")
+    h.set_defaults(command_module="seakeep.cli.hull", command_function="run", output_options=("--plot",))
 
 
 def _hydro(sub) -> None:
@@ -78,7 +80,9 @@ def _hydro(sub) -> None:
     y.add_argument("-o", "--output", metavar="OUT.nc", help="write the hydro dataset (NetCDF)")
     y.add_argument("--plot", metavar="OUT.png", help="draw A, B, |X| and the RAOs")
     y.add_argument("--quiet", action="store_true", help="no progress bar")
-    y.set_defaults(command_module="seakeep.cli.hydro", command_function="run")
+    y.set_defaults(
+        command_module="seakeep.cli.hydro", command_function="run", output_options=("--output", "--plot")
+    )
 
 
 def _fit(sub) -> None:
@@ -100,7 +104,9 @@ def _fit(sub) -> None:
         action="store_true",
         help="make the symmetric part of Re Z positive semi-definite (meant for U = 0)",
     )
-    f.set_defaults(command_module="seakeep.cli.fit", command_function="run")
+    f.set_defaults(
+        command_module="seakeep.cli.fit", command_function="run", output_options=("--output", "--plot")
+    )
 
 
 def _simulate(sub) -> None:
@@ -110,7 +116,7 @@ def _simulate(sub) -> None:
         description="Simulate the built-in 40 m vessel (or [vessel] hull = an offsets file with "
         "vcg) in waves from a TOML configuration "
         "([vessel] fn|speed|speed_kn, theory, dofs, course_keeping; [sea] kind, hs, tp, "
-        "gamma, direction_deg, spreading | amplitude, omega; [run] duration, dt, seed, "
+        "gamma, direction_deg, spreading | amplitude, omega; [run] duration, dt, seed (0 to 2**31 - 1), "
         "n_components; [controller] kind none|fixed, deflection_deg; [outputs] "
         "variables, points = {name = [x, y]}) and print the summary (RMS, significant "
         "values, MSI).",
@@ -124,7 +130,11 @@ def _simulate(sub) -> None:
     m.add_argument(
         "--rrd", metavar="RUN.rrd", help="log the run to a rerun recording (open with: rerun RUN.rrd)"
     )
-    m.set_defaults(command_module="seakeep.cli.simulate", command_function="run")
+    m.set_defaults(
+        command_module="seakeep.cli.simulate",
+        command_function="run",
+        output_options=("--output", "--mcap", "--rrd"),
+    )
 
 
 def _replay(sub) -> None:
@@ -146,7 +156,7 @@ def _replay(sub) -> None:
         default=0.0,
         help="largest difference --resimulate accepts (default 0: bit-identical)",
     )
-    r.set_defaults(command_module="seakeep.cli.replay", command_function="run")
+    r.set_defaults(command_module="seakeep.cli.replay", command_function="run", output_options=("--rrd",))
 
 
 def _env(sub) -> None:
@@ -174,7 +184,9 @@ def _env(sub) -> None:
         "--steps", type=int, default=2400, help="steps of 0.05 s per episode (default 2400: 120 s)"
     )
     ev.add_argument("--json", metavar="OUT.json", help="also write the results as JSON")
-    ev.set_defaults(command_module="seakeep.cli.env", command_function="run_evaluate")
+    ev.set_defaults(
+        command_module="seakeep.cli.env", command_function="run_evaluate", output_options=("--json",)
+    )
 
 
 def _demo(sub) -> None:
@@ -185,4 +197,4 @@ def _demo(sub) -> None:
     )
     d.add_argument("--out", default="seakeep-demo", help="output folder (default ./seakeep-demo)")
     d.add_argument("--scale", type=float, default=1.0, help="scale of the built-in vessel (1 = 2 m model)")
-    d.set_defaults(command_module="seakeep.cli.demo", command_function="run")
+    d.set_defaults(command_module="seakeep.cli.demo", command_function="run", output_folders=("--out",))

@@ -4,14 +4,17 @@ from __future__ import annotations
 
 import sys
 
-from seakeep.cli.common import print_summary
+from seakeep.cli.common import check_input_file, check_outputs, print_summary
 from seakeep.sim.replay import read_log, resimulate, to_rerun
 
 __all__ = ["run"]
 
 
 def run(args) -> int:
-    ds = read_log(args.log)
+    check_outputs(args)
+    ds = read_log(
+        check_input_file(args.log, "the MCAP log", "seakeep simulate CONFIG --mcap RUN.mcap writes one")
+    )
     a = ds.attrs
     print(
         f"{args.log}: {ds.sizes['time']} samples "
