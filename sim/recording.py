@@ -13,6 +13,7 @@ import dataclasses
 import math
 import signal
 import threading
+import time
 from dataclasses import dataclass
 
 import numpy as np
@@ -20,6 +21,7 @@ import numpy as np
 import seakeep
 from seakeep.conventions import vertical_arms
 from seakeep.sim.comfort import comfort_summary
+from seakeep.sim.forcing import sinusoids
 from seakeep.sim.recorders.base import RunHeader
 
 __all__ = [
@@ -30,11 +32,14 @@ __all__ = [
     "RunLog",
     "StepLog",
     "BLOCK_SECONDS",
+    "HANDOFF_WALL",
 ]
 
-#: simulated time [s] of the blocks a run driven step by step hands to its sinks (a killed run
-#: loses at most about this much of its log, plus the sink's open chunk)
-BLOCK_SECONDS = 2.0
+#: a run driven step by step hands its samples to the sinks every HANDOFF_WALL seconds of wall
+#: time, or every BLOCK_SECONDS of simulated time if that comes first (a killed run loses at most
+#: that much of its log, plus the sinks' open chunks)
+HANDOFF_WALL = 1.0
+BLOCK_SECONDS = 60.0
 
 
 def point_vertical(values, dofs, point) -> np.ndarray:
@@ -158,11 +163,14 @@ class RunLog:
         reward_terms=(),
     ):
         self.recorders = tuple(recorders)
-        #: samples a block handed to the sinks holds: :data:`BLOCK_SECONDS` of simulated time
+        #: most samples a block handed to the sinks holds: :data:`BLOCK_SECONDS` of simulated time
         self.block = max(1, int(round(BLOCK_SECONDS / attrs["dt"])))
+        self._handed = time.monotonic()
         self.vessel, self.realization, self.points = vessel, realization, points
         self._started = []
         self.eta = None
+        self._amps = None if realization is None else realization.complex_amplitudes()[None, :, None]
+        self._dt = float(attrs["dt"])
         if not self.recorders:
             return
         header = RunHeader(
@@ -185,6 +193,31 @@ class RunLog:
             self.close()
             raise
 
+    def due(self, n: int) -> bool:
+        """Whether ``n`` samples held since the last hand-off go to the sinks now: a full block,
+        or (looked at every 64 samples) :data:`HANDOFF_WALL` seconds of wall time since then."""
+        if not self.recorders:
+            return False
+        if n >= self.block:
+            return True
+        return n % 64 == 0 and time.monotonic() - self._handed >= HANDOFF_WALL
+
+    def elevation(self, t) -> np.ndarray:
+        """η at the origin on the run's consecutive samples ``t`` [s]: Re Σ a e^{i(ω_e t + φ)} by
+        :func:`~seakeep.sim.forcing.sinusoids` on fixed blocks of 256 samples counted from t = 0,
+        so that a sample's value does not depend on how the run was cut into hand-offs."""
+        rz = self.realization
+        if rz is None:
+            return np.zeros(t.size)
+        dt, size = self._dt, 256
+        g0 = int(round(t[0] / dt))
+        first, last = g0 // size, (g0 + t.size - 1) // size
+        parts = [
+            sinusoids(rz.encounter_omega, self._amps, t0=m * size * dt, dt=dt, nt=size)[0, :, 0]
+            for m in range(first, last + 1)
+        ]
+        return np.concatenate(parts)[g0 - first * size : g0 - first * size + t.size]
+
     def vertical(self, acc) -> np.ndarray:
         """Vertical accelerations (T, P) at the log's points of the DOF accelerations (T, n)."""
         return np.stack([point_vertical(acc, self.vessel.dofs, p) for p in self.points.values()], axis=1)
@@ -194,12 +227,13 @@ class RunLog:
         computed once, or the given ``eta`` of those samples)."""
         if not self.recorders or k1 <= k0:
             return
+        self._handed = time.monotonic()
         sl = slice(k0, k1)
         t = cols.time
         if self.eta is None:
             self.eta = np.full(t.size, np.nan)
         if eta is None:
-            eta = self.realization.elevation(t[sl]) if self.realization is not None else np.zeros(k1 - k0)
+            eta = self.elevation(t[sl])
         self.eta[sl] = eta
         block = {
             "time": t[sl],
@@ -326,7 +360,7 @@ class StepLog:
                 if reward is None
                 else np.asarray(reward, float).reshape(len(self._terms))
             )
-        if len(self._rows) >= self._log.block:
+        if self._log.due(len(self._rows)):
             self._flush()
 
     def _flush(self) -> None:

@@ -16,10 +16,13 @@ from seakeep.sim.forcing import WaveForcing, force_series
 from seakeep.sim.openloop import run_forced
 from seakeep.sim.recording import RunColumns, RunLog
 
-__all__ = ["OpenLoopRun", "open_loop", "run", "SEGMENT_SECONDS"]
+__all__ = ["OpenLoopRun", "open_loop", "run", "SEGMENT_SECONDS", "CHECK_SECONDS"]
 
-#: simulated time [s] an open-loop run with sinks computes before handing it to them
-SEGMENT_SECONDS = 10.0
+#: simulated time [s] an open-loop run with sinks computes before handing it to them (60 s at
+#: 100 Hz: ~10 ms of computing, ~60 ms with both sinks)
+SEGMENT_SECONDS = 60.0
+#: simulated time [s] between the checks of a controlled run's motions against their bounds
+CHECK_SECONDS = 2.0
 
 
 def _bar(progress, total):
@@ -72,7 +75,8 @@ def _closed_loop(sim, controller, cols: RunColumns, log: RunLog, progress) -> No
     n_act = cols.actuator.shape[1]
     st = sim.state
     bar = _bar(progress, nt)
-    done = filled = 0
+    done = filled = checked = 0
+    every = max(1, int(round(CHECK_SECONDS / sim.disc.dt)))
     try:
         for k in range(nt):
             cols.position[k], cols.velocity[k] = st["position"], st["velocity"]
@@ -85,8 +89,10 @@ def _closed_loop(sim, controller, cols: RunColumns, log: RunLog, progress) -> No
             u = controller(st)
             if n_act:
                 cols.command[k] = np.concatenate([np.atleast_1d(np.asarray(c, float)) for c in u])
-            if k + 1 - done >= log.block:  # hand a block to the sinks while the run goes on
-                check_bounds(sim.vessel, cols, done, k + 1)
+            if k + 1 - checked >= every:  # the motions within bounds, 2 s of simulated time at a time
+                check_bounds(sim.vessel, cols, checked, k + 1)
+                checked = k + 1
+            if log.due(k + 1 - done):  # hand a block to the sinks while the run goes on
                 start, done = done, k + 1  # handed over even if an interrupt stops the handing
                 log.write(cols, start, done)
             st = sim.step(u)
@@ -96,19 +102,19 @@ def _closed_loop(sim, controller, cols: RunColumns, log: RunLog, progress) -> No
         if bar is not None:
             bar.close()
         log.write(cols, done, filled)
-    check_bounds(sim.vessel, cols, done, filled)
+    check_bounds(sim.vessel, cols, checked, filled)
 
 
 def _open_loop_streamed(sim, cols: RunColumns, log: RunLog, progress) -> np.ndarray:
     """The open-loop run into ``cols`` in segments of :data:`SEGMENT_SECONDS` (whole blocks of
     the recursion, each continuing from the last one's state exactly), each handed to ``log``
-    as it is computed; a run without sinks is one segment. Returns the elevation at the origin
-    (from the same block products as the force)."""
+    as it is computed (with sinks or without: the same segments, the same numbers). Returns the
+    elevation at the origin (from the same block products as the force)."""
     rz, nt = sim.realization, cols.time.size
     amps = None if rz is None else rz.complex_amplitudes()[None]
     forcing = WaveForcing.stack([sim.forcing])
     block = 32
-    seg = nt if not log.recorders else block * max(1, round(SEGMENT_SECONDS / sim.disc.dt / block))
+    seg = block * max(1, round(SEGMENT_SECONDS / sim.disc.dt / block))  # with sinks or not: the same bits
     eta = np.zeros(nt)
     state, k0 = None, 0
     bar = _bar(progress, nt)
@@ -117,9 +123,7 @@ def _open_loop_streamed(sim, cols: RunColumns, log: RunLog, progress) -> np.ndar
             k1 = min(k0 + seg, nt - 1)
             series = force_series(forcing, cols.time[k0 : k1 + 1], elevation=amps)
             with np.errstate(over="ignore", invalid="ignore"):  # a diverging run: check_bounds says where
-                run = run_forced(
-                    sim.kernel, series.force, state=state, block=block if seg < nt else None, check=False
-                )
+                run = run_forced(sim.kernel, series.force, state=state, block=block, check=False)
             sl = slice(k0, k1 + 1)
             cols.position[sl], cols.velocity[sl] = run.position[0], run.velocity[0]
             cols.acceleration[sl], cols.force[sl] = run.acceleration[0], series.force[0]

@@ -41,11 +41,6 @@ def _draw(vessel, sea, *, rng, seed, n_components):
     return realization, tuple(str(w.message) for w in caught)
 
 
-def _elevation(realization, t) -> np.ndarray:
-    """The elevation at the origin on the times ``t`` (zero in calm water)."""
-    return realization.elevation(t) if realization is not None else np.zeros(t.size)
-
-
 def _dataset(cols: RunColumns, eta, vacc, comfort, vessel, points, names, attrs) -> xr.Dataset:
     return xr.Dataset(
         {
@@ -190,7 +185,7 @@ def simulate(
     try:
         eta = run(sim, controller, cols, log, progress)
         if eta is None:  # closed loop: computed block by block for the sinks, or now
-            eta = log.eta if log.eta is not None else _elevation(realization, cols.time)
+            eta = log.eta if log.eta is not None else log.elevation(cols.time)
         vacc = log.vertical(cols.acceleration)
         comfort = comfort_summary(vacc, dt)
         log.finish(comfort.as_dict())

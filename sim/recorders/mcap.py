@@ -199,11 +199,11 @@ class McapRecorder(Recorder):
     chunk_size
         Uncompressed bytes of messages per chunk at most (default 1 MiB).
     chunk_seconds
-        Simulated time a chunk spans at most [s] (default 2 s): each chunk is compressed and
+        Simulated time a chunk spans at most [s] (default 5 s): each chunk is compressed and
         written when full, so a killed run loses at most its last few seconds.
     """
 
-    def __init__(self, path, *, chunk_size: int = 1 << 20, chunk_seconds: float = 2.0):
+    def __init__(self, path, *, chunk_size: int = 1 << 20, chunk_seconds: float = 5.0):
         self.path = Path(path)
         self.chunk_size = int(chunk_size)
         self.chunk_seconds = float(chunk_seconds)

@@ -90,7 +90,7 @@ class McapFile:
     """
 
     def __init__(
-        self, path, *, library: str, chunk_size: int = 1 << 20, chunk_seconds: float = 2.0, level: int = 1
+        self, path, *, library: str, chunk_size: int = 1 << 20, chunk_seconds: float = 5.0, level: int = 1
     ):
         import zstandard  # the compressor, loaded when a file is written
 
@@ -102,6 +102,7 @@ class McapFile:
         self._pool = concurrent.futures.ThreadPoolExecutor(max_workers=1, thread_name_prefix="mcap")
         self._jobs: list = []
         self._open_t0 = None
+        self._template_key, self._template = None, None
         self._pos = 0
         self._schemas: list[bytes] = []
         self._channels: list[bytes] = []
@@ -171,20 +172,40 @@ class McapFile:
         widths = np.array([head + rows.shape[1] for _, rows in topics], np.int64)
         starts = np.concatenate([[0], np.cumsum(widths)[:-1]])
         total = int(widths.sum())
-        mat = np.empty((k, total), np.uint8)
-        hdr = np.empty(k, _MSG)
-        hdr["op"], hdr["log"], hdr["pub"] = _OP["message"], lt, lt
-        for (cid, rows), a, w in zip(topics, starts, widths):
-            hdr["len"], hdr["ch"] = w - 9, cid
-            hdr["seq"] = self._seq[cid] + np.arange(k)
+        mat, fields = self._rows_template(k, [c for c, _ in topics], widths, starts)
+        view = mat.reshape(-1).view(fields)
+        for j, (cid, rows) in enumerate(topics):
+            view[f"s{j}"] = self._seq[cid] + np.arange(k)
+            view[f"l{j}"] = lt
+            view[f"p{j}"] = lt
+            view[f"d{j}"] = np.ascontiguousarray(rows).view(f"V{rows.shape[1]}").reshape(k)
             self._seq[cid] += k
             self._counts[cid] += k
-            mat[:, a : a + head] = hdr.view(np.uint8).reshape(k, head)
-            mat[:, a + head : a + w] = rows
         ids = np.tile(np.array([c for c, _ in topics], np.uint16), k)
         rows_at = np.arange(k, dtype=np.int64) * total
         offsets = (rows_at[:, None] + starts[None, :]).ravel()
         self._append(mat.reshape(-1), ids, np.repeat(lt, len(topics)), offsets, lt, rows_at)
+
+    def _rows_template(self, k, cids, widths, starts) -> tuple:
+        """(k, ΣW) rows with the records' constant bytes (opcode, length, channel) and the
+        structured dtype of their varying fields (sequence, log and publish time, payload) —
+        kept for the next block of the same shape."""
+        key = (k, tuple(cids), tuple(widths.tolist()))
+        if self._template_key != key:
+            total, head = int(widths.sum()), _MSG.itemsize
+            mat = np.zeros((k, total), np.uint8)
+            hdr = np.zeros(k, _MSG)
+            names, formats, offsets = [], [], []
+            for j, (cid, a, w) in enumerate(zip(cids, starts.tolist(), widths.tolist())):
+                hdr["op"], hdr["len"], hdr["ch"] = _OP["message"], w - 9, cid
+                mat[:, a : a + head] = hdr.view(np.uint8).reshape(k, head)
+                names += [f"s{j}", f"l{j}", f"p{j}", f"d{j}"]
+                formats += ["<u4", "<u8", "<u8", f"V{w - head}"]
+                offsets += [a + 11, a + 15, a + 23, a + head]
+            fields = np.dtype({"names": names, "formats": formats, "offsets": offsets, "itemsize": total})
+            self._template_key, self._template = key, (mat, fields)
+        mat, fields = self._template
+        return mat.copy(), fields
 
     def _append(self, buf, ids, times, offsets, sample_t, sample_start) -> None:
         """Add records to the open chunk, closing chunks at sample boundaries as they fill."""

@@ -49,15 +49,15 @@ def _key(number: int, wire: int) -> bytes:
 
 
 def varints(values, width: int) -> tuple:
-    """Varints of the non-negative integers ``values`` (k,) as rows (k, ``width``) uint8 and their
-    lengths (k,) (the bytes past a row's length are zero)."""
-    v = np.asarray(values, np.uint64)
-    shifts = (7 * np.arange(width)).astype(np.uint64)
-    groups = (v[:, None] >> shifts) & np.uint64(0x7F)
-    more = (v[:, None] >> (shifts + np.uint64(7))) != 0
-    n = 1 + more.sum(axis=1)
-    rows = (groups | (more * np.uint64(0x80))).astype(np.uint8)
-    rows[np.arange(width)[None, :] >= n[:, None]] = 0
+    """Varints of the non-negative integers ``values`` (k,) (< 2⁶³) as rows (k, ``width``) uint8
+    and their lengths (k,) (the bytes past a row's length are zero)."""
+    v = np.asarray(values, np.int64)[:, None]
+    shifts = 7 * np.arange(width)
+    n = 1 + (v >= np.left_shift(1, shifts[1:] % 63)).sum(axis=1)
+    rows = ((v >> shifts) & 0x7F).astype(np.uint8)
+    col = np.arange(width)[None, :]
+    rows[col < (n - 1)[:, None]] |= 0x80
+    rows[col >= n[:, None]] = 0
     return rows, n
 
 
@@ -101,13 +101,26 @@ class FixedLayout:
         return (self.slots[:, None] + np.arange(8)[None, :]).ravel()
 
     def encode(self, values) -> np.ndarray:
-        """k messages (k, L) uint8 of ``values`` (k, w) float64."""
-        v = np.ascontiguousarray(values, "<f8")
+        """k messages (k, L) uint8 of ``values`` (k, w) float64 (each column into its slots
+        through a structured view of the rows: w strided copies)."""
+        v = np.asarray(values, float)
         k = v.shape[0]
         rows = np.empty((k, self.size), np.uint8)
         rows[:] = self.template
-        rows[:, self._index()] = v.view(np.uint8).reshape(k, -1)
+        view = rows.view(self._slots_dtype()).reshape(k)
+        for j in range(self.slots.size):
+            view[f"v{j}"] = v[:, j]
         return rows
+
+    def _slots_dtype(self) -> np.dtype:
+        return np.dtype(
+            {
+                "names": [f"v{j}" for j in range(self.slots.size)],
+                "formats": ["<f8"] * self.slots.size,
+                "offsets": self.slots.tolist(),
+                "itemsize": self.size,
+            }
+        )
 
     def decode(self, rows) -> np.ndarray:
         """The values (k, w) of k messages (k, L) uint8 in this layout; raises ``ValueError``

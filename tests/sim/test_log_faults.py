@@ -22,6 +22,7 @@ from mcap.reader import make_reader
 from seakeep.errors import SeakeepWarning
 from seakeep.sim import Sea, default_vessel, read_log, simulate
 from seakeep.sim.recorders import Recorder
+from seakeep.sim.recording import BLOCK_SECONDS
 
 U = 0.57 * math.sqrt(9.81 * 40.0)
 DT, DURATION = 0.05, 10800.0  # a 3 h run: far longer than the tests let it go
@@ -103,8 +104,8 @@ def _rerun(*args, check=True):
 @pytest.mark.parametrize("mode", ["open", "controlled"])
 def test_a_killed_run_keeps_its_complete_chunks_in_both_sinks(mode, tmp_path):
     """SIGKILL mid-run: the MCAP gives every complete chunk (the run's first samples, exactly,
-    with the loss reported), losing no more than its open chunk, the chunks waiting for the
-    writer and the block being handed over (≤ 10 s of simulated time); the .rrd holds what rerun
+    with the loss reported), losing no more than the samples not yet handed over (≤ 1 s of wall
+    time, or 60 s of simulated time) and its chunks not yet written; the .rrd holds what rerun
     had flushed of each series — rerun reads it, `rerun rrd verify` refuses it for its missing footer, and
     `rerun rrd migrate` rewrites it into a file that verifies, with the same rows."""
     stem = tmp_path / "killed"
@@ -126,10 +127,10 @@ def test_a_killed_run_keeps_its_complete_chunks_in_both_sinks(mode, tmp_path):
     for name in ("position", "velocity", "acceleration", "actuator", "wave_elevation"):
         np.testing.assert_array_equal(back[name].values, ref[name].values, err_msg=name)
     if mode == "controlled":  # the controller printed how far the run had got
-        assert back["time"].values[-1] >= reached - 10.0
+        assert back["time"].values[-1] >= reached - (BLOCK_SECONDS + 3 * 5.0)
     rows = _rrd_rows(stem.with_suffix(".rrd"))  # each series up to what rerun had flushed of it
     assert min(rows.values()) > 1000 and max(rows.values()) <= int(DURATION / DT) + 1
-    assert abs(rows["/motions/position"] - n) <= (10.0 + 3 * 2.0) / DT + 1  # both within the spans they hold
+    assert abs(rows["/motions/position"] - n) <= (BLOCK_SECONDS + 25.0) / DT  # within what each sink holds
     bad = _rerun("rrd", "verify", str(stem.with_suffix(".rrd")), check=False)
     assert bad.returncode != 0 and "footer" in (bad.stdout + bad.stderr)
     _rerun("rrd", "migrate", str(stem.with_suffix(".rrd")))
