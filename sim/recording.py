@@ -194,13 +194,12 @@ class RunLog:
             raise
 
     def due(self, n: int) -> bool:
-        """Whether ``n`` samples held since the last hand-off go to the sinks now: a full block,
-        or (looked at every 64 samples) :data:`HANDOFF_WALL` seconds of wall time since then."""
+        """Whether ``n`` samples held since the last hand-off go to the sinks now: a full block
+        (rounded up to 64 samples when asked every 64), or :data:`HANDOFF_WALL` seconds of wall
+        time since then (looked at every 64 samples)."""
         if not self.recorders:
             return False
-        if n >= self.block:
-            return True
-        return n % 64 == 0 and time.monotonic() - self._handed >= HANDOFF_WALL
+        return n >= self.block or (n % 64 == 0 and time.monotonic() - self._handed >= HANDOFF_WALL)
 
     def elevation(self, t) -> np.ndarray:
         """η at the origin on the run's consecutive samples ``t`` [s]: Re Σ a e^{i(ω_e t + φ)} by

@@ -92,7 +92,7 @@ def _closed_loop(sim, controller, cols: RunColumns, log: RunLog, progress) -> No
             if k + 1 - checked >= every:  # the motions within bounds, 2 s of simulated time at a time
                 check_bounds(sim.vessel, cols, checked, k + 1)
                 checked = k + 1
-            if log.due(k + 1 - done):  # hand a block to the sinks while the run goes on
+            if not (k + 1 - done) & 63 and log.due(k + 1 - done):  # a block to the sinks as the run goes
                 start, done = done, k + 1  # handed over even if an interrupt stops the handing
                 log.write(cols, start, done)
             st = sim.step(u)

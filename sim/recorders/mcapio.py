@@ -77,7 +77,7 @@ class McapFile:
         Uncompressed bytes of messages per chunk at most.
     chunk_seconds
         Log time a chunk spans at most [s]: each chunk is compressed, written and flushed to the
-        OS when it is full, so a killed run loses at most the chunk it was filling (and the two
+        OS when it is full, so a killed run loses at most the chunk it was filling (and those
         that may wait for the writer thread).
     level
         zstd compression level.
@@ -228,11 +228,12 @@ class McapFile:
             a = b
 
     def _flush_chunk(self) -> None:
-        """Hand the open chunk to the writer thread (at most two waiting: bounded memory)."""
+        """Hand the open chunk to the writer thread (at most 16 waiting, each at most
+        ``chunk_size``: bounded memory)."""
         if not self._pending:
             return
         pieces, self._pending, self._pending_bytes, self._open_t0 = self._pending, [], 0, None
-        while len(self._jobs) >= 2:
+        while len(self._jobs) >= 16:
             self._jobs.pop(0).result()
         self._jobs.append(self._pool.submit(self._write_chunk, pieces))
 
