@@ -8,8 +8,12 @@ alone and both (MCAP with protobuf messages, rerun .rrd), in two modes:
 1. controlled — a controller called every step (the step path, as the envs run); target ≤ 10 %;
 2. open loop — the fast path (the forcing precomputed, the recursion in blocks); target ≤ 20 %.
 
-Each row is the best of three. Also measured: the Foxglove SDK's own MCAP writer (one Python
-call a message, the way it is used) per message; ``read_log`` of the 600 s log [MB/s]; and the
+Each row is the best of ``ROUNDS`` runs, the four configurations interleaved round by round;
+"in sinks" is the wall time spent inside the hand-offs to the sinks (``RunLog.write``, ``finish``,
+``close``: the main thread's cost of logging, measured in the run itself, so not blurred by the
+machine's drift between runs, which here exceeds ±10 %).
+Also measured: the Foxglove SDK's own MCAP writer (one Python call a message, the way it is
+used) per message; ``read_log`` of the 600 s log [MB/s]; and the
 peak memory (max RSS) of a 3 h open-loop run at dt = 0.05 s without and with both sinks, each in
 a fresh process. Prints a table and writes JSON (``bench/results/logging.json``).
 One core: ``OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 python3 bench/logging_speed.py``.
@@ -26,6 +30,8 @@ import time
 from pathlib import Path
 
 import numpy as np
+
+ROUNDS = 5
 
 _MEMORY = """
 import math, resource, sys
@@ -81,6 +87,23 @@ def main() -> int:
     tabs = [np.radians([3.0, 3.0])]
     folder = Path(tempfile.mkdtemp())
 
+    from seakeep.sim import recording
+
+    inside = {"s": 0.0}  # wall time spent in the hand-offs to the sinks, measured inside the run
+
+    def timed(method):
+        def wrapper(*args, **kwargs):
+            t0 = time.perf_counter()
+            try:
+                return method(*args, **kwargs)
+            finally:
+                inside["s"] += time.perf_counter() - t0
+
+        return wrapper
+
+    for name in ("write", "finish", "close"):
+        setattr(recording.RunLog, name, timed(getattr(recording.RunLog, name)))
+
     def run(controlled, sinks):
         recs = {
             "none": [],
@@ -89,6 +112,7 @@ def main() -> int:
             "both": [McapRecorder(folder / "r.mcap"), RerunRecorder(folder / "r.rrd")],
         }[sinks]
         t0 = time.perf_counter()
+        inside["s"] = 0.0
         simulate(
             v,
             sea,
@@ -98,14 +122,23 @@ def main() -> int:
             controller=(lambda s: tabs) if controlled else None,
             recorders=recs,
         )
-        return time.perf_counter() - t0
+        wall = time.perf_counter() - t0
+        spent[(controlled, sinks)] = min(spent.get((controlled, sinks), math.inf), inside["s"])
+        return wall
 
+    spent = {}
     run(False, "both")  # warm-up: imports, caches
     rows = []
     for controlled in (True, False):
-        base = min(run(controlled, "none") for _ in range(3))
+        # rounds of all four, interleaved: the machine's speed drifts between minutes by more than
+        # the effect measured, so each configuration's best comes from the same stretch of time
+        walls = {k: [] for k in ("none", "mcap", "rrd", "both")}
+        for _ in range(ROUNDS):
+            for sinks in walls:
+                walls[sinks].append(run(controlled, sinks))
+        base = min(walls["none"])
         for sinks in ("mcap", "rrd", "both"):
-            wall = min(run(controlled, sinks) for _ in range(3))
+            wall = min(walls[sinks])
             rows.append(
                 {
                     "mode": "controlled" if controlled else "open loop",
@@ -114,6 +147,8 @@ def main() -> int:
                     "logged_s": wall,
                     "added_s": wall - base,
                     "overhead": (wall - base) / base,
+                    "in_sinks_s": spent[(controlled, sinks)],
+                    "in_sinks": spent[(controlled, sinks)] / base,
                 }
             )
     run(False, "mcap")
@@ -124,11 +159,14 @@ def main() -> int:
     sizes = {"mcap_MB": mb, "rrd_MB": (folder / "r.rrd").stat().st_size / 1e6}
     sdk = _foxglove_sdk(folder)
     memory = _memory(folder)
-    print(f"{'mode':<11} {'sinks':<5} {'run [s]':>8} {'logged [s]':>10} {'added [s]':>9} {'added':>7}")
+    print(
+        f"{'mode':<11} {'sinks':<5} {'run [s]':>8} {'logged [s]':>10} {'added [s]':>9} {'added':>7} "
+        f"{'in sinks [s]':>12} {'in sinks':>8}"
+    )
     for r in rows:
         print(
             f"{r['mode']:<11} {r['sinks']:<5} {r['run_s']:>8.3f} {r['logged_s']:>10.3f} "
-            f"{r['added_s']:>9.3f} {r['overhead']:>7.0%}"
+            f"{r['added_s']:>9.3f} {r['overhead']:>7.0%} {r['in_sinks_s']:>12.3f} {r['in_sinks']:>8.0%}"
         )
     both = {r["mode"]: r["overhead"] for r in rows if r["sinks"] == "both"}
     print(
