@@ -17,6 +17,7 @@ import warnings
 
 import numpy as np
 
+from seakeep.conventions import G
 from seakeep.errors import DivergenceError, InputError, SeakeepWarning, UnstableModelError
 from seakeep.sim.vessel import VesselModel
 
@@ -107,9 +108,10 @@ def motion_bounds(vessel) -> dict:
     """{DOF: (largest |position|, largest |velocity|)} a run may reach before it is called
     diverged: heave L/2; surge and sway 10 L and a speed of max(U, √(gL)); roll and pitch π/2;
     yaw π; angular rates 2π rad/s. Beyond them the linear model means nothing (a heave of half the
-    ship's length, a capsize), so a run there has diverged, whatever the cause."""
-    length = float(vessel.length)
-    speed = max(float(vessel.forward_speed), math.sqrt(9.81 * length))
+    ship's length, a capsize), so a run there has diverged, whatever the cause. A vessel without a
+    length (built from another code's data) has the angular bounds only."""
+    length = float(vessel.length) if math.isfinite(vessel.length) else math.inf
+    speed = max(float(vessel.forward_speed), math.sqrt(G * length))
     table = {
         "Surge": (10 * length, speed),
         "Sway": (10 * length, speed),

@@ -20,6 +20,7 @@ import numpy as np
 
 import seakeep
 from seakeep.conventions import vertical_arms
+from seakeep.errors import InputError
 from seakeep.sim.comfort import comfort_summary
 from seakeep.sim.forcing import sinusoids
 from seakeep.sim.recorders.base import RunHeader
@@ -50,7 +51,13 @@ def point_vertical(values, dofs, point) -> np.ndarray:
 
 
 def default_points(vessel) -> dict:
-    """The points a run reports vertical accelerations at by default: the bow at 0.4 L, the origin."""
+    """The points a run reports vertical accelerations at by default: the bow at 0.4 L, the origin.
+    A vessel without a length (built from another code's data) has no default bow: refused."""
+    if not math.isfinite(vessel.length):
+        raise InputError(
+            "the vessel has no length (it was not built from a seakeep Hull), so there is no default "
+            "bow point; give points={'bow': (x, y), ...} [m] in the vessel frame."
+        )
     return {"bow": (0.4 * vessel.length, 0.0), "origin": (0.0, 0.0)}
 
 

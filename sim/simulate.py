@@ -160,6 +160,8 @@ def simulate(
     nt = int(round(duration / dt)) + 1
     cols = RunColumns.empty(np.arange(nt) * dt, len(vessel.dofs), sim.actuators.n_inputs)
     pts = points if points is not None else default_points(vessel)
+    for p in pts.values():  # checked before the run, not at its end
+        point_vertical(np.zeros((1, len(vessel.dofs))), vessel.dofs, p)
     names = sim.actuators.names
     attrs = run_attrs(
         vessel,

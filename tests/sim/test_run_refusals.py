@@ -40,6 +40,23 @@ def test_what_is_not_a_vessel_is_refused_saying_what_to_build(vessel):
         Sea.jonswap(hs=True, tp=10.0)  # a boolean is not a wave height (it was taken as 1 m)
 
 
+def test_a_vessel_without_a_length_needs_its_points_and_keeps_its_angular_bounds(vessel):
+    """A vessel not built from a seakeep Hull (no length): no default bow point (refused before the
+    run, not at its end), no translational bounds (its angles are still bounded)."""
+    import dataclasses
+
+    bare = dataclasses.replace(vessel, length=math.nan)
+    with pytest.raises(InputError, match=r"no length .* give points="):
+        simulate(bare, SEA, duration=60.0, dt=0.05, seed=1)
+    with pytest.raises(InputError, match=r"a point is \(x, y\)"):
+        simulate(bare, SEA, duration=60.0, dt=0.05, seed=1, points={"bow": (math.nan, 0.0)})
+    assert motion_bounds(bare) == {"Heave": (math.inf, math.inf), "Pitch": (math.pi / 2, 2 * math.pi)}
+    run = simulate(bare, SEA, duration=60.0, dt=0.05, seed=1, points={"bow": (16.0, 0.0)})
+    np.testing.assert_array_equal(
+        run["position"].values, simulate(vessel, SEA, duration=60.0, dt=0.05, seed=1)["position"].values
+    )
+
+
 def test_a_step_longer_than_the_run_is_refused(vessel):
     with pytest.raises(InputError, match=r"dt = 20 s is longer than the run \(duration = 10 s\)"):
         simulate(vessel, None, duration=10.0, dt=20.0)
