@@ -82,8 +82,8 @@ _OUT = {"wave_elevation": "elevation"}
 
 
 def message_field(column: str) -> str:
-    """The field of a topic's JSON message that carries the block column ``column`` (the
-    column's own name, but ``elevation`` for ``wave_elevation``)."""
+    """The field of a topic's message that carries the block column ``column`` (the column's
+    own name, but ``elevation`` for ``wave_elevation``)."""
     return _OUT.get(column, column)
 
 
