@@ -23,6 +23,7 @@ from seakeep.sim.vessel import VesselModel
 
 __all__ = [
     "check_vessel",
+    "check_duration",
     "check_step",
     "check_bounds",
     "motion_bounds",
@@ -68,6 +69,14 @@ def energetic_encounter_frequency(realization, fraction: float = 0.99) -> float:
     if cum[-1] <= 0:
         return 0.0
     return float(we[order][min(int(np.searchsorted(cum, fraction * cum[-1])), we.size - 1)])
+
+
+def check_duration(duration) -> None:
+    """Refuse a duration that is not a finite number of seconds > 0 (a boolean included)."""
+    if isinstance(duration, bool) or not (
+        isinstance(duration, (int, float)) and math.isfinite(duration) and duration > 0
+    ):
+        raise InputError(f"duration must be > 0 s; got {duration!r}.")
 
 
 def check_step(dt: float, duration: float, realization) -> None:

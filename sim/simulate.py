@@ -16,7 +16,7 @@ import numpy as np
 
 from seakeep import lazy
 from seakeep.errors import InputError
-from seakeep.sim.bounds import check_step, check_vessel
+from seakeep.sim.bounds import check_duration, check_step, check_vessel
 from seakeep.sim.comfort import comfort_summary
 from seakeep.sim.cummins import CumminsStep, discretise
 from seakeep.sim.forcing import WaveForcing, wave_forcing
@@ -147,10 +147,7 @@ def simulate(
     >>> run["point"].values.tolist(), bool((run["msi"] >= 0).all())
     (['bow', 'origin'], True)
     """
-    if isinstance(duration, bool) or not (
-        isinstance(duration, (int, float)) and math.isfinite(duration) and duration > 0
-    ):
-        raise InputError(f"duration must be > 0 s; got {duration!r}.")
+    check_duration(duration)
     check_vessel(vessel, allow_unstable=allow_unstable)
     notes = ()
     if realization is None and sea is not None:
@@ -275,10 +272,7 @@ def simulate_many(
         ``wave_elevation`` on (run, time); coordinate ``seed`` on ``run``.
     """
     check_vessel(vessel)
-    if isinstance(duration, bool) or not (
-        isinstance(duration, (int, float)) and math.isfinite(duration) and duration > 0
-    ):
-        raise InputError(f"duration must be > 0 s; got {duration!r}.")
+    check_duration(duration)
     seeds = [int(s) for s in np.atleast_1d(seeds)]
     seas = list(sea) if isinstance(sea, (list, tuple)) else [sea] * len(seeds)
     if len(seas) != len(seeds):
