@@ -19,13 +19,21 @@ Each controller maps the env's observation to its action (``controller(obs) -> a
 from __future__ import annotations
 
 import math
-import time
 
 import numpy as np
 
 from seakeep import lazy
 from seakeep.conventions import vertical_arms
-from seakeep.envs.design import LinearModel, Plant, design_plant, linear_model, weighted_plant
+from seakeep.envs.design import (
+    TRIMTAB_MEASURED,
+    TRIMTAB_OBSERVATION,
+    LinearModel,
+    Plant,
+    design_plant,
+    linear_model,
+    weighted_plant,
+)
+from seakeep.envs.mpc import LinearMPC
 from seakeep.errors import InputError
 
 linalg = lazy.module("scipy.linalg")
@@ -130,9 +138,16 @@ class PitchRatePID(Controller):
 
 class _ModelBased(Controller):
     """Shared by LQR and MPC: the plant with the wave disturbance
-    (:func:`~seakeep.envs.design.design_plant`), the equilibrium under the bias, and a
-    steady-state Kalman estimator of the whole state — memory states and wave force included —
-    from the measured motions, passenger acceleration and tab deflections."""
+    (:func:`~seakeep.envs.design.design_plant`, built from :func:`seakeep.sim.linearize`), the
+    equilibrium under the bias, and a steady-state Kalman estimator of the whole state — memory
+    states and wave force included — from the measured entries of the observation.
+
+    ``observation``: the observation's entries as :func:`~seakeep.sim.linearize` output names
+    (default TrimTab-v0's, :data:`~seakeep.envs.design.TRIMTAB_OBSERVATION`; an entry the linear
+    model does not describe may be named None and is not measured); ``measured`` the names the
+    filter uses (default :data:`~seakeep.envs.design.TRIMTAB_MEASURED`); ``noise`` their
+    measurement noise standard deviations (default by kind: 1e-3 m or rad, 1e-3 m/s or rad/s,
+    1e-2 m/s², 1e-4 rad)."""
 
     def __init__(
         self,
@@ -142,6 +157,9 @@ class _ModelBased(Controller):
         design_tp: float = 11.0,
         zeta: float = 0.3,
         disturbance=(1e5, 1e6),
+        observation=TRIMTAB_OBSERVATION,
+        measured=TRIMTAB_MEASURED,
+        noise=None,
         **kw,
     ):
         super().__init__(vessel, **kw)
@@ -150,13 +168,16 @@ class _ModelBased(Controller):
                 f"the LQR and MPC are designed on the heave-pitch vessel; got dofs {vessel.dofs} (the "
                 "lateral env): use the PID or passive tabs there."
             )
+        missing = [k for k in measured if k not in observation]
+        if missing:
+            raise InputError(f"measured {missing} are not in the observation {list(observation)}.")
+        self.observation, self.measured = tuple(observation), tuple(measured)
+        self._obs_idx = np.array([self.observation.index(k) for k in measured])
         self.rho = float(rho)
-        self.plant = design_plant(
-            vessel, self.dt, self.passenger, tab_input="command", tp=design_tp, zeta=zeta
-        )
+        self._design = dict(tp=design_tp, zeta=zeta, measured=self.measured)
+        self.plant = design_plant(vessel, self.dt, self.passenger, tab_input="command", **self._design)
         a, meas, md = self.plant.a, self.plant.meas, self.plant.model
         self.model = md
-        self._design = dict(tp=design_tp, zeta=zeta)
         ns, n, m = md.a.shape[0], md.n, md.m
         self.u_b = np.full(m, self.bias)
         self.s_b = np.zeros(a.shape[0])
@@ -165,9 +186,12 @@ class _ModelBased(Controller):
         q[:ns, :ns] = 1e-10 * np.eye(ns)
         for i in range(n):
             q[ns + 2 * i + 1, ns + 2 * i + 1] = float(disturbance[i]) ** 2 * self.dt
-        r = np.diag([1e-6] * (2 * n) + [1e-4] + [1e-8] * m)  # m and rad; m/s, rad/s; m/s²; rad
+        sd = [_noise(k) for k in self.measured] if noise is None else list(noise)
+        r = np.diag(np.square(np.asarray(sd, float)))
         p = linalg.solve_discrete_are(a.T, meas.T, q, r)
         self._gain_kf = p @ meas.T @ np.linalg.inv(meas @ p @ meas.T + r)
+        self._i_acc = self.observation.index("accel_passenger")
+        self._i_tabs = [self.observation.index(f"{k}_deflection") for k in md.system.input_labels]
         self.reset()
 
     def reset(self) -> None:
@@ -178,9 +202,8 @@ class _ModelBased(Controller):
 
     def _estimate(self, obs) -> np.ndarray:
         """The state estimate after the measurement ``obs`` (then advanced by the command given)."""
-        meas = self.plant.meas
-        y = np.array([obs[0], obs[1], obs[2], obs[3], obs[5], obs[6], obs[7]], float)
-        self._xh = self._xh + self._gain_kf @ (y - meas @ self._xh)
+        y = np.asarray(obs, float)[self._obs_idx]
+        self._xh = self._xh + self._gain_kf @ (y - self.plant.meas @ self._xh)
         return self._xh
 
     def _commit(self, u) -> np.ndarray:
@@ -191,11 +214,18 @@ class _ModelBased(Controller):
 
     def _filtered(self, obs) -> np.ndarray:
         w = self._wf.state[0].copy()
-        self._wf.step(np.array([float(obs[5])]))
+        self._wf.step(np.array([float(obs[self._i_acc])]))
         return w
 
     def _action(self, u) -> np.ndarray:
         return np.clip((np.asarray(u, float) - self.bias) / self.bias, -1.0, 1.0).astype(np.float32)
+
+
+def _noise(name: str) -> float:
+    """The Kalman filter's measurement noise s.d. of an output, by its kind."""
+    if name.startswith("accel_") or name.endswith("_acceleration"):
+        return 1e-2
+    return 1e-4 if name.endswith("_deflection") else 1e-3
 
 
 class LQR(_ModelBased):
@@ -221,14 +251,14 @@ class LQR(_ModelBased):
 
 
 class MPC(_ModelBased):
-    """Model-predictive control on the Kalman estimate: over ``horizon`` steps it plans the tab
-    deflections' changes v_k (the plant with ``tab_input="increment"``, the wave disturbance
-    predicted by its resonator) to minimise Σ a_w² + ρ |δ − δ_b|² + ρ_v |v|² plus the
-    infinite-horizon cost-to-go at the end (the DARE's), with |v_k| ≤ δ̇_max dt and
-    0 ≤ δ_k ≤ δ_max — the servo's limits, so the plan is what the tabs can do — condensed to a QP
-    in v and solved each step by DAQP through casadi (``solver="qpoases"`` works too, but prints
-    its licence banner on first use); the command is then δ_0 + v_0/(1 − e^{−dt/τ}).
-    ``solve_times`` [s] are kept."""
+    """Model-predictive control on the Kalman estimate: a :class:`~seakeep.envs.mpc.LinearMPC`
+    that over ``horizon`` steps plans the tab deflections' changes v_k (the plant with
+    ``tab_input="increment"``, the wave disturbance predicted by its resonator) to minimise
+    Σ a_w² + ρ |δ − δ_b|² + ρ_v |v|² plus the infinite-horizon cost-to-go at the end, with
+    |v_k| ≤ δ̇_max dt and 0 ≤ δ_k ≤ δ_max — the servo's limits, so the plan is what the tabs can
+    do — solved each step by DAQP through casadi (``solver="qpoases"`` works too, but prints its
+    licence banner on first use); the command is then δ_0 + v_0/(1 − e^{−dt/τ}). The QP's
+    matrices are ``mpc.qp`` (:class:`~seakeep.envs.mpc.CondensedQP`); ``solve_times`` [s]."""
 
     name = "mpc"
 
@@ -242,76 +272,49 @@ class MPC(_ModelBased):
         solver: str = "daqp",
         **kw,
     ):
-        import casadi as ca
-
         super().__init__(vessel, rho=rho, **kw)
         plant = design_plant(vessel, self.dt, self.passenger, tab_input="increment", **self._design)
         inc = plant.model
         a, b, c, self._wf = weighted_plant(plant.a, plant.b, plant.c_acc, self.dt)
-        ns_model, m, h = inc.a.shape[0], inc.m, int(horizon)
-        ns = a.shape[0]
-        self.horizon, self._lag = h, inc.servo.lag
-        powers = [np.eye(ns)]
-        for _ in range(h):
-            powers.append(a @ powers[-1])
-        phi = np.stack(powers[1:])  # (h, ns, ns): s_k = Φ_k s0 + Γ_k V, k = 1 … h
-        gam = np.zeros((h, ns, h * m))
-        for k in range(h):
-            for j in range(k + 1):
-                gam[k, :, j * m : (j + 1) * m] = powers[k - j] @ b
-        d_idx = slice(ns_model - m, ns_model)
-        c_rows = np.einsum("i,kij->kj", c, gam)
-        self._c_phi, self._c_rows = np.einsum("i,kij->kj", c, phi), c_rows
-        delta = gam[:, d_idx, :].reshape(h * m, h * m)  # δ_k − δ_b rows (deviations)
-        self._delta_phi = phi[:, d_idx, :].reshape(h * m, ns)
-        hess = c_rows.T @ c_rows + self.rho * delta.T @ delta + float(rho_rate) * np.eye(h * m)
-        self._hd = 2.0 * self.rho * delta
-        e_d = np.zeros((m, ns))
-        e_d[:, d_idx] = np.eye(m)
-        q = np.outer(c, c) + self.rho * e_d.T @ e_d + 1e-12 * np.eye(ns)
-        p_term = linalg.solve_discrete_are(a, b, q, max(float(rho_rate), 1e-9) * np.eye(m))
-        hess = hess + gam[-1].T @ p_term @ gam[-1]
-        self._g_term = 2.0 * gam[-1].T @ p_term @ phi[-1]
-        self._h, self._a_con = 2.0 * hess, delta
-        self._dmax, self._rate = inc.servo.top, inc.servo.most
-        self._db = self.s_b[d_idx]
-        opts = {"printLevel": "none"} if solver == "qpoases" else {}
-        self._solver = ca.conic(
-            "mpc", solver, {"h": ca.DM(self._h).sparsity(), "a": ca.DM(self._a_con).sparsity()}, opts
+        ns_model, m = inc.a.shape[0], inc.m
+        self._lag = inc.servo.lag
+        e_d = np.zeros((m, a.shape[0]))
+        e_d[:, ns_model - m : ns_model] = np.eye(m)  # δ − δ_b (deviations)
+        db = self.s_b[ns_model - m : ns_model]
+        self.controller = LinearMPC(
+            a,
+            b,
+            costs=[(c, 1.0), (e_d, self.rho)],
+            horizon=horizon,
+            rate_weight=rho_rate,
+            constrained=e_d,
+            lower=-db,
+            upper=inc.servo.top - db,
+            input_bound=np.full(m, inc.servo.most),
+            solver=solver,
         )
-        self.solve_times = []
-        self._warm = np.zeros(h * m)
+        self.horizon, self.qp, self.solve_times = (
+            int(horizon),
+            self.controller.qp,
+            self.controller.solve_times,
+        )
 
     @property
     def n_decision(self) -> int:
         """Decision variables of the QP (the horizon × the tab inputs)."""
-        return int(self._a_con.shape[1])
+        return int(self.qp.hessian.shape[0])
+
+    def reset(self) -> None:
+        super().reset()
+        if hasattr(self, "controller"):
+            self.controller.reset()
 
     def __call__(self, obs) -> np.ndarray:
-        m, h = self.model.m, self.horizon
         xh = self._estimate(obs)
-        s0 = np.concatenate(
-            [xh - self.s_b, self._filtered(obs)]
-        )  # deviations from the equilibrium at the bias
-        free_d = self._delta_phi @ s0  # δ_k − δ_b with no change planned
-        g = 2.0 * self._c_rows.T @ (self._c_phi @ s0) + self._hd.T @ free_d + self._g_term @ s0
-        db = np.tile(self._db, h)
-        t0 = time.perf_counter()
-        sol = self._solver(
-            h=self._h,
-            g=g,
-            a=self._a_con,
-            lba=-db - free_d,
-            uba=self._dmax - db - free_d,
-            lbx=-self._rate,
-            ubx=self._rate,
-            x0=self._warm,
-        )
-        self.solve_times.append(time.perf_counter() - t0)
-        v = np.asarray(sol["x"]).ravel()
-        self._warm = np.concatenate([v[m:], np.zeros(m)])
-        d0 = np.asarray(obs[6:8], float)
-        return self._commit(d0 + v[:m] / self._lag)
+        s0 = np.concatenate([xh - self.s_b, self._filtered(obs)])  # deviations from the equilibrium
+        v = self.controller.plan(s0)[0]
+        d0 = np.asarray(obs, float)[self._i_tabs]
+        return self._commit(d0 + v / self._lag)
 
 
 CONTROLLERS = {"passive": Passive, "pid": PitchRatePID, "lqr": LQR, "mpc": MPC}

@@ -24,6 +24,7 @@ It imports :mod:`seakeep.retardation`, :mod:`seakeep.hydro` and the root only.
 from seakeep.sim.actuators import TrimTabs, default_trim_tabs
 from seakeep.sim.cummins import CumminsStep, discretise
 from seakeep.sim.integrate import Simulator
+from seakeep.sim.linearize import linearize
 from seakeep.sim.recorders import McapRecorder, Recorder, RerunRecorder
 from seakeep.sim.recording import StepLog, point_vertical
 from seakeep.sim.replay import read_log
@@ -40,6 +41,7 @@ __all__ = [
     "TrimTabs",
     "default_trim_tabs",
     "Simulator",
+    "linearize",
     "CumminsStep",
     "discretise",
     "simulate",

@@ -132,3 +132,92 @@ def test_the_cem_examples_batched_returns_are_the_single_envs(env):
         assert total == pytest.approx(want, rel=1e-6)
     obs, _ = env.reset(seed=3)
     np.testing.assert_array_equal(cem.LinearPolicy(np.zeros(18))(obs), Passive(env.core.vessel)(obs))
+
+
+def test_the_design_plant_predicts_the_simulators_outputs_from_the_wave_force(env):
+    """The LQR/MPC plant is built from `seakeep.sim.linearize`: with its resonator states set to
+    the realization's wave force at each step, its measurements (the observation's motions,
+    velocities, passenger acceleration and deflections) are the simulator's, to round-off, in
+    irregular waves and under tab commands — the first-order hold of the force included."""
+    from seakeep.envs.design import TRIMTAB_MEASURED, design_plant
+    from seakeep.sim import Sea, Simulator, discretise, realize
+
+    v = env.core.vessel
+    plant = design_plant(v, 0.05, (10.0, 0.0), tab_input="command", tp=11.0, zeta=0.3)
+    wave = realize(v, Sea.jonswap(hs=2.0, tp=11.0), seed=5, n_components=40)
+    sim = Simulator(v, wave, dt=0.05)
+    n, ns = 2, plant.model.a.shape[0]
+    f = sim.wave_force(np.arange(400) * 0.05)
+    s = np.zeros(plant.a.shape[0])
+    s[: ns - 2] = -discretise(v, 0.05).gamma1 @ f[0]  # at rest: w_0 = −Γ₁ F_0
+    arms = np.array([1.0, -10.0])
+    assert TRIMTAB_MEASURED == (
+        "heave",
+        "pitch",
+        "heave_velocity",
+        "pitch_velocity",
+        "accel_passenger",
+        "tab_port_deflection",
+        "tab_starboard_deflection",
+    )
+    for k in range(400):
+        s[ns : ns + 2 * n : 2] = f[k]  # d_k = F_k
+        st = sim.state
+        want = np.concatenate(
+            [st["position"], st["velocity"], [st["acceleration"] @ arms], np.concatenate(st["actuators"])]
+        )
+        err = np.abs(plant.meas @ s - want)
+        assert np.all(err <= 1e-10 * (1 + np.abs(want))), (k, err)
+        u = np.radians(np.full(2, 7.5 + 2 * math.sin(0.05 * k))) * min(1.0, k / 200)
+        s = plant.a @ s + plant.b @ u
+        sim.step(u)
+
+
+def test_the_linear_mpc_without_active_limits_is_the_lqr_and_keeps_its_limits_when_they_bind():
+    """LinearMPC on any model (here a double integrator): with the Riccati cost-to-go at the
+    horizon's end and no constraint active, its first move is exactly the infinite-horizon LQR's
+    −K s₀ (for every horizon: the principle of optimality); with tight bounds the plan keeps
+    them, and its QP matrices are public."""
+    from scipy import linalg as sla
+
+    from seakeep.envs.mpc import LinearMPC
+
+    dt = 0.1
+    a = np.array([[1.0, dt], [0.0, 1.0]])
+    b = np.array([[0.5 * dt**2], [dt]])
+    c = np.array([[1.0, 0.0]])
+    p = sla.solve_discrete_are(a, b, c.T @ c + 1e-12 * np.eye(2), 0.01 * np.eye(1))
+    k_lqr = np.linalg.solve(0.01 + b.T @ p @ b, b.T @ p @ a)
+    s0 = np.array([0.3, -0.1])
+    for h in (1, 5, 20):
+        mpc = LinearMPC(
+            a,
+            b,
+            costs=[(c, 1.0)],
+            horizon=h,
+            rate_weight=0.01,
+            constrained=c,
+            lower=[-10.0],
+            upper=[10.0],
+            input_bound=[100.0],
+        )
+        assert mpc.qp.hessian.shape == (h, h) and mpc.qp.gradient.shape == (h, 2)
+        np.testing.assert_allclose(mpc.plan(s0)[0], -k_lqr @ s0, rtol=1e-6)
+    tight = LinearMPC(
+        a,
+        b,
+        costs=[(c, 1.0)],
+        horizon=20,
+        rate_weight=0.01,
+        constrained=c,
+        lower=[0.05],
+        upper=[10.0],
+        input_bound=[0.5],
+    )
+    v = tight.plan(s0)
+    assert np.all(np.abs(v) <= 0.5 + 1e-9)
+    pos = (
+        np.einsum("i,kij->kj", c[0], tight.qp.phi) @ s0
+        + np.einsum("i,kij->kj", c[0], tight.qp.gamma) @ v.ravel()
+    )
+    assert np.all(pos >= 0.05 - 1e-7) and pos.min() < 0.06  # the bound binds and holds
