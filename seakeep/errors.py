@@ -24,6 +24,7 @@ Hierarchy
 
     SeakeepWarning (UserWarning)
     ├── MassBalanceWarning                  mass and displacement (or LCG and LCB) disagree
+    ├── StabilityWarning                    a negative metacentric height (the hull would capsize)
     └── ValidityWarning                     a result outside the stated validity of a theory
 """
 
@@ -44,6 +45,7 @@ __all__ = [
     "DivergenceError",
     "SeakeepWarning",
     "MassBalanceWarning",
+    "StabilityWarning",
     "ValidityWarning",
     "check_option",
 ]
@@ -96,6 +98,11 @@ class SeakeepWarning(UserWarning):
 
 class MassBalanceWarning(SeakeepWarning):
     """The given mass properties do not balance the displacement of the hull."""
+
+
+class StabilityWarning(SeakeepWarning):
+    """A negative metacentric height GM: the hull is unstable in roll or pitch at the given loading
+    (its centre of gravity lies above the metacentre) and would heel or trim over."""
 
 
 class ValidityWarning(SeakeepWarning):

@@ -26,7 +26,7 @@ import numpy as np
 
 from seakeep.arrays import readonly
 from seakeep.errors import HullGeometryError, InputError
-from seakeep.hydro.geometry import forms, hullfile
+from seakeep.hydro.geometry import forms, hullio, meshfile
 from seakeep.hydro.geometry.section import HullOffsets, Section, station_label, validate_contour
 from seakeep.hydro.geometry.wetted import WettedHull, main_particulars
 
@@ -43,7 +43,7 @@ class Hull:
     """A port–starboard symmetric hull as stations of half-section contours (frozen).
 
     Build one with the constructors (:meth:`wigley`, :meth:`journee_wigley`, :meth:`prismatic`,
-    :meth:`flat_plate`, :meth:`default`) or from an offsets file (:meth:`from_file`). The
+    :meth:`flat_plate`, :meth:`default`), from a file (:meth:`from_file`) or a mesh (:meth:`from_mesh`). The
     contours are validated at construction; errors name the station and the point.
 
     Parameters
@@ -315,12 +315,26 @@ class Hull:
 
     @classmethod
     def from_file(cls, path) -> "Hull":
-        """Read a hull from a TOML offsets file (format in ``docs/hull_format.md``)."""
-        return cls.from_offsets(hullfile.read_offsets(path))
+        """Read a hull from a file in the format its name says (``docs/hull_format.md``): ``.toml``
+        offsets, a ``.stl``/``.obj``/``.gdf`` mesh (:meth:`from_mesh` with its defaults), a ``.csv``
+        offsets table or a PDSTRIP geometry file (``*geomet.out``, ``*.pdstrip``)."""
+        return cls.from_offsets(hullio.read_hull_file(path))
+
+    @classmethod
+    def from_mesh(
+        cls, path, *, n_stations: int = 41, units: str | None = None, waterline: float = 0.0
+    ) -> "Hull":
+        """Slice a surface mesh (STL, OBJ or WAMIT GDF) in the vessel frame into ``n_stations``
+        stations; ``units`` ("m", "cm", "mm", "ft") and ``waterline`` (z of the design waterline in
+        the file) place it. See :func:`seakeep.hydro.geometry.meshfile.read_mesh` for the checks."""
+        return cls.from_offsets(
+            meshfile.read_mesh(path, n_stations=n_stations, units=units, waterline=waterline)
+        )
 
     def to_file(self, path) -> None:
-        """Write the hull as a TOML offsets file that :meth:`from_file` reads back."""
-        hullfile.write_hull(self, path)
+        """Write the hull in the format its name says (``.toml``, ``.csv`` or PDSTRIP), which
+        :meth:`from_file` reads back."""
+        hullio.write_hull_file(self, path)
 
 
 def _check_size(secs: tuple) -> None:

@@ -27,7 +27,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from seakeep.arrays import readonly
-from seakeep.errors import InputError, MassBalanceWarning
+from seakeep.errors import InputError, MassBalanceWarning, StabilityWarning
 from seakeep.hydro.geometry.hull import Hull
 from seakeep.hydro.geometry.wetted import volume_integrals, waterplane_integrals
 
@@ -138,7 +138,8 @@ def hydrostatics(
         Mass and centre of gravity; adds the gravity terms to the stiffness, gives GM_T and
         GM_L, and checks the balance (warns with :class:`MassBalanceWarning` when m and ρ∇
         differ by more than :data:`MASS_TOLERANCE`, or x_G and x_B by more than
-        :data:`LCG_TOLERANCE` · L).
+        :data:`LCG_TOLERANCE` · L) and the stability (warns with :class:`StabilityWarning`
+        when GM_T or GM_L is negative: G above the metacentre).
     heave
         η3 [m], positive up.
     pitch
@@ -178,6 +179,7 @@ def hydrostatics(
         if vol > 0:
             gm_t = zb + bm_t - zg
             gm_l = zb + bm_l - zg
+            _check_stability(zg, (("GM_T", gm_t, zb + bm_t, "roll"), ("GM_L", gm_l, zb + bm_l, "pitch")))
         _check_balance(hull, rho, vol, cb, mass_properties)
     return Hydrostatics(
         rho=float(rho),
@@ -199,6 +201,20 @@ def hydrostatics(
         stiffness=readonly(c),
         mass_properties=mass_properties,
     )
+
+
+def _check_stability(zg: float, heights) -> None:
+    """Warn with :class:`StabilityWarning` for each negative metacentric height (threshold 0)."""
+    for name, gm, zm, motion in heights:
+        if gm < 0:
+            warnings.warn(
+                f"{name} = {gm:.3g} m < 0 (threshold 0): the metacentre (z = {zm:.4g} m) lies below the "
+                f"centre of gravity (z_G = {zg:.4g} m), so the hull is unstable in {motion} and would "
+                f"{'heel' if motion == 'roll' else 'trim'} over at this loading; lower the centre of gravity "
+                f"(vcg) below z = {zm:.4g} m or choose a {'beamier' if motion == 'roll' else 'longer'} hull.",
+                StabilityWarning,
+                stacklevel=3,
+            )
 
 
 def _check_balance(hull: Hull, rho: float, vol: float, cb, mp: MassProperties) -> None:

@@ -1,12 +1,20 @@
-"""``seakeep hull``: a hull's main particulars and hydrostatics, as a table or JSON."""
+"""``seakeep hull``: a hull's main particulars and hydrostatics, as a table or JSON.
+
+The hull ``file`` may be any format :meth:`Hull.from_file <seakeep.hydro.Hull.from_file>` reads
+(chosen by its name). The library's warnings about the hull (a negative GM, a mass that does not
+balance the displacement) are printed to stderr as ``seakeep hull: warning: ...`` and listed under
+``"warnings"`` in the JSON.
+"""
 
 from __future__ import annotations
 
 import json
 import math
 import sys
+import warnings
 
 from seakeep.cli.common import check_outputs, fmt, hull_from_args
+from seakeep.errors import SeakeepWarning
 from seakeep.hydro import hydrostatics
 from seakeep.hydro.plot import plot_hull
 
@@ -39,8 +47,11 @@ _UNITS = {
 
 def run(args) -> int:
     check_outputs(args)
-    hull, mass = hull_from_args(args)
-    rep = report(hull, mass, rho=args.rho, g=args.g, heave=args.heave, pitch=math.radians(args.pitch_deg))
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", SeakeepWarning)
+        hull, mass = hull_from_args(args)
+        rep = report(hull, mass, rho=args.rho, g=args.g, heave=args.heave, pitch=math.radians(args.pitch_deg))
+    rep["warnings"] = _told(caught)
     if args.json:
         json.dump(rep, sys.stdout, indent=2)
         print()
@@ -50,6 +61,18 @@ def run(args) -> int:
         out = plot_hull(hull, args.plot, heave=args.heave, pitch=math.radians(args.pitch_deg))
         print(f"wrote {out}", file=sys.stderr if args.json else sys.stdout)
     return 0
+
+
+def _told(caught) -> list:
+    """Print seakeep's warnings as one line each on stderr (others are re-issued); their messages."""
+    told = []
+    for w in caught:
+        if issubclass(w.category, SeakeepWarning):
+            print(f"seakeep hull: warning: {w.message}", file=sys.stderr)
+            told.append(str(w.message))
+        else:
+            warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
+    return told
 
 
 def _listed(v):
@@ -101,8 +124,9 @@ def report(hull, mass, *, rho: float, g: float, heave: float, pitch: float) -> d
     return out
 
 
-def print_report(rep: dict, file=sys.stdout) -> None:
-    """The :func:`report` as an aligned table."""
+def print_report(rep: dict, file=None) -> None:
+    """The :func:`report` as an aligned table, on ``file`` (default: the current ``sys.stdout``)."""
+    file = sys.stdout if file is None else file
     print(rep["name"], file=file)
     rows = [
         ("waterline length L", rep["length"], "m"),

@@ -10,6 +10,7 @@ import math
 import numpy as np
 import pytest
 
+from seakeep.errors import StabilityWarning
 from seakeep.hydro import Hull, MassProperties, hydrostatics
 
 RHO, G = 1025.0, 9.81
@@ -39,7 +40,8 @@ def test_wigley_restoring_closed_forms(wigley):
     vol = 4 / 9 * L * B * T
     zg = 0.3 * T
     mp = MassProperties.from_displacement(hull, vcg=zg, rho=RHO)
-    hs = hydrostatics(hull, rho=RHO, g=G, mass_properties=mp)
+    with pytest.warns(StabilityWarning, match=r"GM_T = -0\.0712 m < 0"):  # G above the metacentre
+        hs = hydrostatics(hull, rho=RHO, g=G, mass_properties=mp)
     c = hs.stiffness
     rg = RHO * G
     poly = h * h / 4
@@ -64,7 +66,8 @@ def test_box_closed_forms_are_exact():
     L, B, T, zg = 4.0, 1.2, 0.5, 0.1
     hull = Hull.prismatic(section="rectangle", beam=B, draft=T, length=L)
     mp = MassProperties(mass=RHO * L * B * T, center_of_gravity=(0, 0, zg), radii_of_gyration=(0.4, 1.0, 1.0))
-    hs = hydrostatics(hull, rho=RHO, g=G, mass_properties=mp)
+    with pytest.warns(StabilityWarning, match=r"GM_T = -0\.11 m < 0"):  # B^2/12T - T/2 - z_G = -0.11 m
+        hs = hydrostatics(hull, rho=RHO, g=G, mass_properties=mp)
     rg = RHO * G
     vol = L * B * T
     assert hs.displacement_volume == pytest.approx(vol, rel=1e-14)

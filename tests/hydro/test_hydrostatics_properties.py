@@ -4,11 +4,12 @@ round trip, the rigid-body mass matrix from kinetic energy, and the balance warn
 
 import dataclasses
 import math
+import warnings
 
 import numpy as np
 import pytest
 
-from seakeep.errors import MassBalanceWarning
+from seakeep.errors import MassBalanceWarning, StabilityWarning
 from seakeep.hydro import Hull, MassProperties, default_mass_properties, hydrostatics
 
 RHO, G = 1025.0, 9.81
@@ -51,7 +52,9 @@ def test_stiffness_is_minus_the_derivative_of_force_and_moment(make):
     """C_kj = -dF_k/d eta_j of the exact (nonlinear) hydrostatic force at the waterline."""
     hull = make()
     mp = MassProperties.from_displacement(hull, vcg=0.4 * hull.draft, rho=RHO)
-    c = hydrostatics(hull, rho=RHO, g=G, mass_properties=mp).stiffness
+    with warnings.catch_warnings():  # Wigley III is narrow: G at 0.4 T is above its metacentre
+        warnings.simplefilter("ignore", StabilityWarning)
+        c = hydrostatics(hull, rho=RHO, g=G, mass_properties=mp).stiffness
     dh, dp = 1e-6 * hull.draft, 1e-6
     f3p, m5p = _force_and_moment(hull, mp, dh, 0.0)
     f3m, m5m = _force_and_moment(hull, mp, -dh, 0.0)
