@@ -26,8 +26,11 @@ sections (on request)
 attributes
     ``theory``, ``frame``, ``phasor``, ``schema_version``, ``validity``, ``stiffness_includes_gravity``.
 
-Dims are never squeezed: one frequency is an ``omega`` of length 1. NetCDF files store complex
-variables with an extra ``complex`` dimension (``re``, ``im``), as Capytaine does.
+Every variable with a physical dimension has a ``units`` attribute (:data:`UNITS`; the matrices'
+units depend on the DOF pair and say so). Dims are never squeezed: one frequency is an ``omega``
+of length 1. NetCDF files (:func:`to_netcdf`, :func:`load`) are NetCDF-4, compressed, and store
+complex variables with an extra ``complex`` dimension (``re``, ``im``), as Capytaine does
+(:mod:`seakeep.netcdf`); the NetCDF-3 files of earlier versions are still read.
 """
 
 from __future__ import annotations
@@ -40,6 +43,7 @@ import numpy as np
 from seakeep import lazy
 from seakeep.conventions import DOF_NAMES, dof_indices, encounter_frequency
 from seakeep.errors import DimensionError, InputError
+from seakeep.netcdf import read_dataset, with_units, write_dataset
 
 xr = lazy.module("xarray")
 
@@ -54,11 +58,37 @@ __all__ = [
     "to_netcdf",
     "load",
     "check_dataset",
+    "UNITS",
 ]
 
 SCHEMA_VERSION = 1
 FRAME = "seakeep vessel frame: x forward, y to port, z up; origin in the calm-water plane above G"
 PHASOR = "x(t) = Re[X exp(+i omega t)]"
+_PAIRS = "by DOF pair: translation-translation, translation-rotation, rotation-rotation"
+_LOADS = "force (translations) or moment (rotations)"
+#: The ``units`` attribute of each variable of the hydro dataset ("1": dimensionless).
+UNITS = {
+    "omega": "rad/s",
+    "wave_omega": "rad/s",
+    "wave_direction": "rad",
+    "encounter_omega": "rad/s",
+    "x": "m",
+    "forward_speed": "m/s",
+    "rho": "kg/m^3",
+    "g": "m/s^2",
+    "added_mass": f"kg, kg m, kg m^2 ({_PAIRS})",
+    "radiation_damping": f"kg/s, kg m/s, kg m^2/s ({_PAIRS})",
+    "hydrostatic_stiffness": f"N/m, N, N m/rad ({_PAIRS})",
+    "inertia_matrix": f"kg, kg m, kg m^2 ({_PAIRS})",
+    "valid": "1",
+    "excitation_force": f"N/m, N m/m ({_LOADS} per metre of wave amplitude)",
+    "Froude_Krylov_force": f"N/m, N m/m ({_LOADS} per metre of wave amplitude)",
+    "diffraction_force": f"N/m, N m/m ({_LOADS} per metre of wave amplitude)",
+    "section_added_mass": f"kg/m, kg, kg m ({_PAIRS}; per metre of hull length)",
+    "section_radiation_damping": f"kg/(m s), kg/s, kg m/s ({_PAIRS}; per metre of hull length)",
+    "section_Froude_Krylov_force": f"N/m^2, N/m ({_LOADS} per metre of hull length and of wave amplitude)",
+    "section_diffraction_force": f"N/m^2, N/m ({_LOADS} per metre of hull length and of wave amplitude)",
+}
 _RADIATION = ("added_mass", "radiation_damping")
 _EXCITATION = ("excitation_force", "Froude_Krylov_force", "diffraction_force")
 
@@ -175,12 +205,12 @@ def hydro_dataset(
         validity=validity,
         stiffness_includes_gravity=int(bool(stiffness_includes_gravity)),
     )
-    ds["omega"].attrs.update(units="rad/s", long_name="encounter frequency")
+    ds["omega"].attrs.update(long_name="encounter frequency")
     if excitation is not None:
         ds = _with_excitation(ds, excitation, len(names), forward_speed, g)
     if sections is not None:
         ds = _with_sections(ds, sections, w.size, len(names))
-    return ds
+    return with_units(ds, UNITS)
 
 
 def _check_omega(omega) -> np.ndarray:
@@ -282,9 +312,7 @@ def _with_sections(ds: xr.Dataset, sec: SectionArrays, nw: int, n: int) -> xr.Da
                 f"{name} needs the excitation coordinates and shape (x, wave_omega, wave_direction, dof)."
             )
         ds[name] = (("x", "wave_omega", "wave_direction", "influenced_dof"), arr)
-    ds = ds.assign_coords(x=xs)
-    ds["x"].attrs["units"] = "m"
-    return ds
+    return ds.assign_coords(x=xs)
 
 
 def check_dataset(ds: xr.Dataset) -> xr.Dataset:
@@ -314,32 +342,20 @@ def check_dataset(ds: xr.Dataset) -> xr.Dataset:
 
 
 def to_netcdf(ds: xr.Dataset, path) -> Path:
-    """Write a hydro dataset to NetCDF; complex variables get a ``complex`` = (re, im) dimension."""
+    """Write a hydro dataset to ``path``: NetCDF-4 (HDF5), the big variables compressed, ``units``
+    on every variable (:data:`UNITS`), complex variables with a ``complex`` = (re, im) dimension
+    (:func:`seakeep.netcdf.write_dataset`); returns the path."""
     check_dataset(ds)
-    out = ds.copy()
-    for name in list(out.data_vars):
-        if np.iscomplexobj(out[name].values):
-            v = out[name]
-            out[name] = xr.concat([v.real, v.imag], dim="complex").transpose(*v.dims, "complex")
-    if any("complex" in out[v].dims for v in out.data_vars):
-        out = out.assign_coords(complex=["re", "im"])
+    out = with_units(ds, UNITS)
     if "valid" in out:
-        out["valid"] = out["valid"].astype("int8")
-    path = Path(path)
-    out.to_netcdf(path)
-    return path
+        out["valid"] = out["valid"].astype("int8").assign_attrs(out["valid"].attrs)
+    return write_dataset(out, path)
 
 
 def load(path) -> xr.Dataset:
-    """Read a hydro dataset written by :func:`to_netcdf` (complex variables restored)."""
-    with xr.open_dataset(path) as f:
-        ds = f.load()
-    for name in list(ds.data_vars):
-        if "complex" in ds[name].dims:
-            v = ds[name]
-            ds[name] = v.sel(complex="re", drop=True) + 1j * v.sel(complex="im", drop=True)
-    if "complex" in ds.coords:
-        ds = ds.drop_vars("complex")
+    """Read a hydro dataset written by :func:`to_netcdf` (complex variables restored); NetCDF-3
+    files written by earlier versions are read too."""
+    ds = read_dataset(path)
     if "valid" in ds:
-        ds["valid"] = ds["valid"].astype(bool)
+        ds["valid"] = ds["valid"].astype(bool).assign_attrs(ds["valid"].attrs)
     return check_dataset(ds)

@@ -2,9 +2,10 @@
 
 Public names
 ------------
-fit_radiation, RadiationModel, StateSpace, FitReport
+fit_radiation, RadiationModel, StateSpace, FitReport, DEFAULT_TOL
     A stable MIMO state-space model of the radiation memory fitted to a hydro dataset, with
-    A∞, B∞, C∞ and a report (order, R² per entry, poles, passivity, band).
+    A∞, B∞, C∞ and a report (order, R² per entry, poles, passivity, band); the R² a fit reaches
+    by default (also ``seakeep fit --tol`` and ``VesselModel.build``'s ``fit_tol``).
 impulse_response, asymptotics, radiation_data
     K(t) of every entry; A∞ by Ogilvie's relation, B∞, C∞ and the damping's tail; the checked
     radiation arrays of a hydro dataset that both start from.
@@ -16,14 +17,15 @@ convolve_memory
 Modules
 -------
 impulse (K(t), asymptotics), model (the model's data objects, NetCDF), fit (the identification),
-vectfit (vector fitting with common poles), passivity (the check and the least-change correction),
-speed (STF at speed), convolution, plot (:func:`~seakeep.retardation.plot.plot_fit`).
+report (the fit report and its one-line summary), vectfit (vector fitting with common poles),
+passivity (the check and the least-change correction), speed (STF at speed), convolution, plot
+(:func:`~seakeep.retardation.plot.plot_fit`).
 
 It imports :mod:`seakeep.hydro` and the root only.
 """
 
 from seakeep.retardation.convolution import convolve_memory
-from seakeep.retardation.fit import fit_radiation
+from seakeep.retardation.fit import DEFAULT_TOL, fit_radiation
 from seakeep.retardation.impulse import asymptotics, impulse_response, radiation_data
 from seakeep.retardation.model import FitReport, RadiationModel, StateSpace
 from seakeep.retardation.speed import stf_at_speed, strip_speed_model
@@ -33,6 +35,7 @@ __all__ = [
     "RadiationModel",
     "StateSpace",
     "FitReport",
+    "DEFAULT_TOL",
     "impulse_response",
     "asymptotics",
     "radiation_data",

@@ -15,8 +15,8 @@ entry over the valid band. The realization
 is real, with D = 0, and stable by construction (every pole relocation reflects unstable poles;
 the final poles keep a margin, reported). At U = 0, K̂(0) = 0 is imposed exactly (B(0) = 0: no
 radiation at zero frequency). The steps: the weighted target (:func:`_memory_target`), the order
-(:func:`_select_order`), the passivity constraints (:func:`_constrain`), the realization and the
-report (:func:`_report`).
+(:func:`_select_order`), the passivity constraints (:func:`_constrain`), the realization, and
+the report (:func:`seakeep.retardation.report.fit_report`).
 """
 
 from __future__ import annotations
@@ -28,26 +28,24 @@ import numpy as np
 
 from seakeep import lazy
 from seakeep.errors import InputError, SeakeepWarning
-from seakeep.hydro.causality import kramers_kronig_residual
 from seakeep.retardation import vectfit as vf
-from seakeep.retardation.impulse import (
-    Asymptotics,
-    RadiationData,
-    asymptotics,
-    default_time_grid,
-    radiation_data,
-    retardation_kernel,
-)
-from seakeep.retardation.model import FitReport, RadiationModel, StateSpace, r_squared
-from seakeep.retardation.passivity import damping_scale, extended_grid, passive_residues, passivity_margin
+from seakeep.retardation.impulse import Asymptotics, RadiationData, asymptotics, radiation_data
+from seakeep.retardation.model import RadiationModel, StateSpace, r_squared
+from seakeep.retardation.passivity import damping_scale, extended_grid, passive_residues
+from seakeep.retardation.report import fit_report, memory_added_mass
 
 xr = lazy.module("xarray")
 linalg = lazy.module("scipy.linalg")
 
-__all__ = ["fit_radiation", "TAIL_WEIGHT"]
+__all__ = ["fit_radiation", "TAIL_WEIGHT", "DEFAULT_TOL"]
 
 #: Weight of the extrapolated tail points beyond the data (the data have 1).
 TAIL_WEIGHT = 0.03
+#: The R² a fit must reach on every diagonal entry of A(ω) and B(ω) unless told otherwise: the
+#: default of :func:`fit_radiation`, of ``seakeep fit --tol`` and of
+#: :meth:`seakeep.sim.VesselModel.build` (``fit_tol``). With 0.999 the default vessel's STF RAOs
+#: were up to 4 % off the raw data's near the peak, with 0.9999 1.7 %.
+DEFAULT_TOL = 0.9999
 
 
 @dataclass(frozen=True)
@@ -120,12 +118,6 @@ def _low_frequency_weight(data: RadiationData) -> tuple:
     )
 
 
-def _memory_added_mass(data: RadiationData, asy: Asymptotics) -> np.ndarray:
-    """A − A∞ + C∞/ω² (W, n, n): the memory's part of the added mass (C∞/ω² is stiffness)."""
-    w = data.omega[:, None, None]
-    return data.added_mass - asy.added_mass_inf + asy.stiffness_inf / w**2
-
-
 def _memory_target(data: RadiationData, asy: Asymptotics) -> _Target:
     """K̂(iω) = [B − B∞] + iω[A − A∞ + C∞/ω²] with per-entry weights, and the tail beyond the
     data as weak extra points up to 4 ω_N: B − B∞ ≈ c/ω^p (as K(t) assumes) and
@@ -133,7 +125,7 @@ def _memory_target(data: RadiationData, asy: Asymptotics) -> _Target:
     model's out-of-band behaviour, which K(0+) integrates, is the data's assumed one."""
     w, v, n = data.omega, data.valid, len(data.dofs)
     freq_weight, _ = _low_frequency_weight(data)
-    mem_a = _memory_added_mass(data, asy)
+    mem_a = memory_added_mass(data, asy)
     kh = (data.damping - asy.damping_inf) + 1j * w[:, None, None] * mem_a
     h = kh.reshape(w.size, n * n)
     diag = np.abs(np.einsum("wii->wi", kh)[v]).max(axis=0)
@@ -238,42 +230,6 @@ def _constrain(
     return _Constrained(coef=coef, quality=quality, passivity_enforced=enforced, low_note=low_note)
 
 
-def _low_band_note(data: RadiationData, asy: Asymptotics, memory: StateSpace) -> str:
-    """How large the memory's diagonal added mass is below the valid band, against its size on it."""
-    w, v = data.omega, data.valid
-    w_low, wv = w[~v], w[v]
-    mem_low = np.einsum("wii->wi", memory.transfer(1j * w_low).imag / w_low[:, None, None])
-    mem_val = np.einsum("wii->wi", _memory_added_mass(data, asy)[v])
-    excess = float(np.max(np.abs(mem_low).max(axis=0) / np.maximum(np.abs(mem_val).max(axis=0), 1e-300)))
-    return (
-        f"; there the memory's diagonal added mass is at most {excess:.2g} x its largest on the valid "
-        f"band ({wv[0]:.3g}-{wv[-1]:.3g} rad/s)"
-    )
-
-
-def _report(ds, data, asy, best, fin: _Constrained, damping_inf, memory: StateSpace, active) -> FitReport:
-    """The fit report: R², poles, passivity margin, band, the low band's note, K(t) and KK checks."""
-    w, v = data.omega, data.valid
-    low_note = fin.low_note + ("" if v.all() else _low_band_note(data, asy, memory))
-    t = default_time_grid(w)
-    r2k = np.where(active, r_squared(retardation_kernel(data, damping_inf, t), memory.impulse(t)), np.nan)
-    poles = np.concatenate([best.real, best.pairs])
-    return FitReport(
-        order=memory.order,
-        n_poles=best.n_poles,
-        r2_added_mass=fin.quality.r2_added_mass,
-        r2_damping=fin.quality.r2_damping,
-        max_pole_real=float(poles.real.max()),
-        passivity_margin=passivity_margin(memory, damping_inf, w, data.damping),
-        band=(float(w[v][0]), float(w[v][-1])),
-        low_frequency=low_note,
-        added_mass_inf_spread=asy.added_mass_inf_spread,
-        kramers_kronig_residual=kramers_kronig_residual(ds).values,
-        impulse_r2=r2k,
-        passivity_enforced=fin.passivity_enforced,
-    )
-
-
 def _check_options(ds, tol, max_order) -> None:
     if not isinstance(ds, xr.Dataset):
         raise InputError(
@@ -290,7 +246,7 @@ def _check_options(ds, tol, max_order) -> None:
 def fit_radiation(
     ds: xr.Dataset,
     *,
-    tol: float = 0.999,
+    tol: float = DEFAULT_TOL,
     max_order: int = 24,
     enforce_passivity: bool = False,
     iterations: int = 12,
@@ -304,7 +260,8 @@ def fit_radiation(
         else (None, a path: ``seakeep.hydro.load`` reads one) raises :class:`~seakeep.errors.InputError`.
     tol
         R² the added mass and damping of the model must reach on every diagonal entry over the
-        valid band; the number of poles grows (one pair at a time) until they do.
+        valid band (default :data:`DEFAULT_TOL`); the number of poles grows (one pair at a time)
+        until they do.
     max_order
         Most poles (complex pairs count two); if ``tol`` is not reached the best model is
         returned with a :class:`~seakeep.errors.SeakeepWarning`.
@@ -356,7 +313,20 @@ def fit_radiation(
     target = replace(target, h=target.h - best.constant.reshape(-1)[None])
     fin = _constrain(best, target, data, asy, binf, enforce_passivity)
     memory = _realize(best.real, best.pairs, fin.coef, len(data.dofs))
-    report = _report(ds, data, asy, best, fin, binf, memory, target.active)
+    report = fit_report(
+        ds,
+        data,
+        asy,
+        memory,
+        poles=np.concatenate([best.real, best.pairs]),
+        n_poles=best.n_poles,
+        r2_added_mass=fin.quality.r2_added_mass,
+        r2_damping=fin.quality.r2_damping,
+        damping_inf=binf,
+        active=target.active,
+        low_note=fin.low_note,
+        passivity_enforced=fin.passivity_enforced,
+    )
     return RadiationModel(
         dofs=data.dofs,
         forward_speed=data.forward_speed,

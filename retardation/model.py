@@ -11,23 +11,49 @@ and the model holds A∞, B∞, C∞ and a state-space realization of K̂,
 
 The memory force on the hull is −μ; the C∞ part is not in the memory block — it is a stiffness,
 applied as −C∞ x (``stiffness_inf``). This module evaluates a model, writes it to an xarray
-Dataset (NetCDF) and reads it back; :func:`seakeep.retardation.fit_radiation`
+Dataset and a NetCDF-4 file with ``units`` on every variable (:meth:`RadiationModel.to_netcdf`)
+and reads it back (:meth:`RadiationModel.from_netcdf`, also the NetCDF-3 files of earlier
+versions); :func:`seakeep.retardation.fit_radiation`
 (:mod:`seakeep.retardation.fit`) identifies one from a hydro dataset.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import numpy as np
 
 from seakeep import lazy
 from seakeep.errors import InputError
+from seakeep.netcdf import read_dataset, with_units, write_dataset
 
 xr = lazy.module("xarray")
 linalg = lazy.module("scipy.linalg")
 
-__all__ = ["StateSpace", "FitReport", "RadiationModel", "r_squared"]
+__all__ = ["StateSpace", "FitReport", "RadiationModel", "r_squared", "UNITS"]
+
+_PAIRS = "by DOF pair: translation-translation, translation-rotation, rotation-rotation"
+#: The ``units`` attribute of each variable of :meth:`RadiationModel.to_dataset` ("1":
+#: dimensionless; the memory states carry the units the realization gives them).
+UNITS = {
+    "forward_speed": "m/s",
+    "state": "1",
+    "state_in": "1",
+    "added_mass_inf": f"kg, kg m, kg m^2 ({_PAIRS})",
+    "damping_inf": f"kg/s, kg m/s, kg m^2/s ({_PAIRS})",
+    "stiffness_inf": f"N/m, N, N m/rad ({_PAIRS})",
+    "memory_A": "1/s",
+    "memory_B": "state/(m/s) or state/(rad/s): xi' = A xi + B xdot + E x",
+    "memory_C": "N/state or N m/state: mu = C xi + D xdot",
+    "memory_D": f"kg/s, kg m/s, kg m^2/s ({_PAIRS})",
+    "memory_E": "state/(m s) or state/(rad s): xi' = A xi + B xdot + E x",
+    "r2_added_mass": "1",
+    "r2_damping": "1",
+    "impulse_r2": "1",
+    "added_mass_inf_spread": f"kg, kg m, kg m^2 ({_PAIRS})",
+    "kramers_kronig_residual": "1",
+}
 
 
 def _frozen(a) -> np.ndarray:
@@ -236,7 +262,18 @@ class RadiationModel:
                 "radiation force -A_inf xddot - B_inf xdot - C_inf x - mu",
             },
         )
-        return ds
+        return with_units(ds, UNITS)
+
+    def to_netcdf(self, path) -> Path:
+        """Write the model (:meth:`to_dataset`) to ``path``: NetCDF-4, compressed, ``units`` on
+        every variable (:func:`seakeep.netcdf.write_dataset`); returns the path."""
+        return write_dataset(self.to_dataset(), path)
+
+    @classmethod
+    def from_netcdf(cls, path) -> "RadiationModel":
+        """Read a model written by :meth:`to_netcdf` (or a NetCDF-3 file of ``to_dataset()``
+        written by an earlier version)."""
+        return cls.from_dataset(read_dataset(path))
 
     @classmethod
     def from_dataset(cls, ds: xr.Dataset) -> "RadiationModel":

@@ -9,6 +9,7 @@ import numpy as np
 
 from seakeep import lazy
 from seakeep.retardation.impulse import default_time_grid, impulse_response
+from seakeep.retardation.report import format_r2
 
 xr = lazy.module("xarray")
 
@@ -35,6 +36,7 @@ def plot_fit(ds: xr.Dataset, model, path, *, entries=None, title: str | None = N
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    from matplotlib import ticker
 
     dofs = list(model.dofs)
     entries = [(d, d) for d in dofs] if entries is None else list(entries)
@@ -63,13 +65,13 @@ def plot_fit(ds: xr.Dataset, model, path, *, entries=None, title: str | None = N
             if not valid.all():
                 ax.plot(w[~valid], data[~valid], "o", mfc="none", mec="0.6", ms=3, label="data (masked)")
             ax.plot(wf, fit, "r-", lw=1.2, label="state-space model")
-            ax.set_xscale("log")
-            ax.set_title(f"{lab} {ki}-{kj}  R² {r2:.4f}", fontsize="small")
+            _log_frequency_axis(ax, ticker)
+            ax.set_title(f"{lab} {ki}-{kj}  R² {format_r2(r2)}", fontsize="small")
             ax.set_xlabel("ω [rad/s]")
         ax = axes[2, c]
         ax.plot(t, k_d[:, i, j], "k-", lw=1, label="K(t) of the data")
         ax.plot(t, k_m[:, i, j], "r--", lw=1, label="C e^{At} B")
-        ax.set_title(f"K {ki}-{kj}  R² {model.report.impulse_r2[i, j]:.4f}", fontsize="small")
+        ax.set_title(f"K {ki}-{kj}  R² {format_r2(model.report.impulse_r2[i, j])}", fontsize="small")
         ax.set_xlabel("t [s]")
     axes[0, 0].legend(fontsize="x-small")
     axes[2, 0].legend(fontsize="x-small")
@@ -82,3 +84,12 @@ def plot_fit(ds: xr.Dataset, model, path, *, entries=None, title: str | None = N
     fig.savefig(path, dpi=100)
     plt.close(fig)
     return path
+
+
+def _log_frequency_axis(ax, ticker) -> None:
+    """A log ω axis labelled in plain numbers at 1, 2 and 5 per decade, the minor ticks
+    unlabelled (matplotlib labels them all on a band of less than a decade, and they overlap)."""
+    ax.set_xscale("log")
+    ax.xaxis.set_major_locator(ticker.LogLocator(base=10, subs=(1.0, 2.0, 5.0)))
+    ax.xaxis.set_major_formatter(ticker.FuncFormatter(lambda v, _: f"{v:g}"))
+    ax.xaxis.set_minor_formatter(ticker.NullFormatter())

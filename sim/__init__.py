@@ -4,6 +4,8 @@ Public names
 ------------
 VesselModel, default_vessel
     Mass, restoring, the fitted radiation model, excitation and actuators; the built-in 40 m craft.
+    ``VesselModel.build`` solves a hull; ``VesselModel.from_hydro`` takes a hydro dataset made
+    elsewhere (Capytaine's, through :func:`seakeep.hydro.from_capytaine`).
 Sea, WaveRealization, realize
     Regular waves, JONSWAP / ITTC–Bretschneider spectra with cos-2s spreading; realizations drawn
     with an explicit random generator, signed encounter frequencies; ``realize`` draws a sea over
@@ -17,6 +19,8 @@ Recorder, McapRecorder, RerunRecorder, StepLog, read_log
     Logging sinks given to ``simulate(recorders=...)`` — the MCAP log (Foxglove reads it), the
     rerun recording — a run through the step API logged with ``StepLog``, and the MCAP log read
     back as the Dataset ``simulate`` returns.
+write_run
+    A run's Dataset to a NetCDF-4 file, compressed, with units on every variable.
 
 It imports :mod:`seakeep.retardation`, :mod:`seakeep.hydro` and the root only.
 """
@@ -28,7 +32,9 @@ from seakeep.sim.linearize import linearize
 from seakeep.sim.recorders import McapRecorder, Recorder, RerunRecorder
 from seakeep.sim.recording import StepLog, point_vertical
 from seakeep.sim.replay import read_log
+from seakeep.sim.runfile import write_run
 from seakeep.sim.simulate import simulate, simulate_many
+from seakeep.sim.tidy import tidy_table
 from seakeep.sim.vessel import VesselModel, default_vessel
 from seakeep.sim.waves import Sea, WaveRealization, jonswap, pierson_moskowitz, realize, spreading
 
@@ -51,8 +57,10 @@ __all__ = [
     "Recorder",
     "StepLog",
     "read_log",
+    "write_run",
     "point_vertical",
     "jonswap",
     "pierson_moskowitz",
     "spreading",
+    "tidy_table",
 ]

@@ -16,14 +16,14 @@ from pathlib import Path
 import numpy as np
 
 import seakeep
-from seakeep import lazy
 from seakeep.hydro import solve
 from seakeep.hydro.dataset import load, to_netcdf
 from seakeep.retardation import RadiationModel, fit_radiation, strip_speed_model
 
-xr = lazy.module("xarray")
+__all__ = ["cache_dir", "cache_key", "CACHE_LAYOUT", "FrequencyGrid", "hydro_and_fit", "FIT_MAX_ORDER"]
 
-__all__ = ["cache_dir", "cache_key", "CACHE_LAYOUT", "FrequencyGrid", "hydro_and_fit"]
+#: The most poles of a vessel's radiation fit (``VesselModel.build`` and ``from_hydro``).
+FIT_MAX_ORDER = 40
 
 
 def cache_dir() -> Path:
@@ -75,9 +75,7 @@ def hydro_and_fit(hull, mass, u, theory, dofs, grid: FrequencyGrid, *, rho, g, f
     key = cache_key(hull, mass, u, theory, dofs, grid.omega, grid.wave_omega, grid.headings, rho, g, fit_tol)
     folder = cache_dir() / key
     if cache and (folder / "hydro.nc").exists() and (folder / "radiation.nc").exists():
-        ds = load(folder / "hydro.nc")
-        with xr.open_dataset(folder / "radiation.nc") as f:
-            return ds, RadiationModel.from_dataset(f.load())
+        return load(folder / "hydro.nc"), RadiationModel.from_netcdf(folder / "radiation.nc")
     with warnings.catch_warnings():
         # the 2.5D theory's τ ≤ 1/4 frequencies are in ds.valid, and the fit gives them no weight
         warnings.filterwarnings("ignore", message=r".*tau = omega U / g.*")
@@ -105,11 +103,11 @@ def hydro_and_fit(hull, mass, u, theory, dofs, grid: FrequencyGrid, *, rho, g, f
             dofs=dofs,
             keep_sections=True,
         )
-        model = strip_speed_model(rest, forward_speed=u, tol=fit_tol, max_order=40)
+        model = strip_speed_model(rest, forward_speed=u, tol=fit_tol, max_order=FIT_MAX_ORDER)
     else:
-        model = fit_radiation(ds, tol=fit_tol, max_order=40)
+        model = fit_radiation(ds, tol=fit_tol, max_order=FIT_MAX_ORDER)
     if cache:
         folder.mkdir(parents=True, exist_ok=True)
         to_netcdf(ds, folder / "hydro.nc")
-        model.to_dataset().to_netcdf(folder / "radiation.nc")
+        model.to_netcdf(folder / "radiation.nc")
     return ds, model

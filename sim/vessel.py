@@ -6,27 +6,29 @@ input (:mod:`seakeep.sim.hydrocache`), so that the second build of the same vess
 read. Where the radiation theory
 has no excitation of its own (the 2.5D theories) the excitation is STF's of the same hull,
 speed and headings — ``sources`` records which theory gave which part.
+:meth:`VesselModel.from_hydro` takes a hydro dataset made elsewhere (Capytaine's, another code's)
+and fits it the same way (:mod:`seakeep.sim.fromhydro`).
 """
 
 from __future__ import annotations
 
 import math
-import warnings
 from dataclasses import dataclass, field, replace
 
 import numpy as np
 
 from seakeep import lazy
 from seakeep.conventions import dof_indices, encounter_frequency
-from seakeep.errors import InputError, SeakeepWarning, check_option
+from seakeep.errors import InputError, check_option
 from seakeep.hydro import Hull, MassProperties, default_mass_properties
-from seakeep.retardation import RadiationModel
+from seakeep.retardation import DEFAULT_TOL, RadiationModel, fit_radiation
 from seakeep.sim.actuators import default_trim_tabs
 from seakeep.sim.cummins import continuous_system
-from seakeep.sim.hydrocache import FrequencyGrid, cache_dir, hydro_and_fit
+from seakeep.sim.excitation import excitation_at
+from seakeep.sim.fromhydro import fit_sources, hydro_for_vessel, vessel_matrices, warn_unstable
+from seakeep.sim.hydrocache import FIT_MAX_ORDER, FrequencyGrid, cache_dir, hydro_and_fit
 
 xr = lazy.module("xarray")
-interpolate = lazy.module("scipy.interpolate")
 
 __all__ = ["VesselModel", "default_vessel", "cache_dir"]
 
@@ -101,7 +103,7 @@ class VesselModel:
         course_keeping: float | None = None,
         rho: float = 1025.0,
         g: float = 9.81,
-        fit_tol: float = 0.9999,
+        fit_tol: float = DEFAULT_TOL,
         cache: bool = True,
         progress: bool = False,
     ) -> "VesselModel":
@@ -155,21 +157,16 @@ class VesselModel:
         ds, model = hydro_and_fit(
             hull, mass, u, theory, dofs, grid, rho=rho, g=g, fit_tol=fit_tol, cache=cache, progress=progress
         )
-        mm, c, cdamp = _matrices(ds, mass, model, dofs, g=g, course_keeping=course_keeping)
-        sources = _sources(theory, model, course_keeping)
-        vessel = cls(
+        return cls._assembled(
+            ds,
+            mass,
+            model,
             dofs=dofs,
-            forward_speed=u,
-            mass_matrix=mm,
-            stiffness=c,
-            radiation=model,
-            hydro=ds,
-            mass_properties=mass,
-            actuators=tuple(actuators),
-            roll_damping=float(roll_damping),
-            sources=sources,
+            sources=fit_sources(theory, model, course_keeping),
+            actuators=actuators,
+            roll_damping=roll_damping,
+            course_keeping=course_keeping,
             length=float(hull.length),
-            course_damping=cdamp,
             hull=hull,
             build_args={
                 "kind": "build",
@@ -183,10 +180,97 @@ class VesselModel:
                 "fit_tol": fit_tol,
             },
         )
+
+    @classmethod
+    def from_hydro(
+        cls,
+        ds: xr.Dataset,
+        mass_properties: MassProperties,
+        *,
+        forward_speed: float | None = None,
+        dofs=None,
+        hydrostatic_stiffness=None,
+        length: float | None = None,
+        actuators=(),
+        roll_damping: float = 0.0,
+        course_keeping: float | None = None,
+        fit_tol: float = DEFAULT_TOL,
+    ) -> "VesselModel":
+        """The vessel of a hydro dataset made elsewhere — Capytaine's
+        (:func:`seakeep.hydro.from_capytaine`), another code's (:func:`seakeep.hydro.hydro_dataset`),
+        a file (:func:`seakeep.hydro.load`): its radiation fitted as :meth:`build` fits it, its
+        restoring and excitation taken as they are.
+
+        Parameters
+        ----------
+        ds
+            The hydro dataset: radiation, ``excitation_force`` and ``hydrostatic_stiffness``.
+        mass_properties
+            :class:`~seakeep.hydro.MassProperties` (mass, centre of gravity, radii or inertia).
+        forward_speed
+            U [m/s]: the dataset's (default); another value is refused.
+        dofs
+            The DOFs to simulate (default: all of the dataset's).
+        hydrostatic_stiffness
+            (n, n) buoyancy restoring on ``dofs`` [N/m, N, N m/rad], without the mass's gravity
+            terms, replacing the dataset's (for data without it).
+        length
+            Hull length [m] (default none: give ``points=`` to :func:`~seakeep.sim.simulate`).
+        actuators, roll_damping, course_keeping, fit_tol
+            As :meth:`build`.
+
+        Raises
+        ------
+        InputError
+            What the dataset lacks for a simulation, named, with how to supply it
+            (:func:`seakeep.sim.fromhydro.hydro_for_vessel`).
+        """
+        ds, dofs, u = hydro_for_vessel(
+            ds,
+            mass_properties,
+            dofs=dofs,
+            forward_speed=forward_speed,
+            hydrostatic_stiffness=hydrostatic_stiffness,
+        )
+        model = fit_radiation(ds, tol=fit_tol, max_order=FIT_MAX_ORDER)
+        theory = str(ds.attrs.get("theory", "user"))
+        args = {"kind": "from_hydro", "theory": theory, "forward_speed": u, "dofs": list(dofs)}
+        return cls._assembled(
+            ds,
+            mass_properties,
+            model,
+            dofs=dofs,
+            sources=fit_sources(theory, model, course_keeping, excitation=theory),
+            actuators=actuators,
+            roll_damping=roll_damping,
+            course_keeping=course_keeping,
+            length=math.nan if length is None else float(length),
+            build_args=args | {"roll_damping": float(roll_damping), "course_keeping": course_keeping},
+        )
+
+    @classmethod
+    def _assembled(cls, ds, mass, model, *, dofs, sources, course_keeping, build_args, **kw) -> "VesselModel":
+        """The vessel of a hydro dataset and its fit; warns when its Cummins system grows."""
+        g = float(ds["g"].values)
+        mm, c, cdamp = vessel_matrices(ds, mass, model, dofs, g=g, course_keeping=course_keeping)
+        u = float(ds["forward_speed"].values)
+        vessel = cls(
+            dofs=dofs,
+            forward_speed=u,
+            mass_matrix=mm,
+            stiffness=c,
+            radiation=model,
+            hydro=ds,
+            mass_properties=mass,
+            sources=sources,
+            course_damping=cdamp,
+            build_args=build_args,
+            **(kw | {"actuators": tuple(kw["actuators"]), "roll_damping": float(kw["roll_damping"])}),
+        )
         growth = vessel.max_growth_rate()
         sources["max_growth_rate"] = growth
         if growth > 0:
-            _warn_unstable(growth, theory=theory, u=u, model=model, dofs=dofs)
+            warn_unstable(growth, theory=sources["radiation"], u=u, model=model, dofs=dofs, stacklevel=5)
         return vessel
 
     def max_growth_rate(self) -> float:
@@ -210,51 +294,9 @@ class VesselModel:
 
     def excitation(self, omega, direction) -> np.ndarray:
         """X(ω, β) (N, n) per unit wave amplitude, interpolated linearly (real and imaginary
-        parts) in ω and β from the hydro dataset; e^{+iω_e t}, phase at the origin."""
-        x = self.hydro["excitation_force"]
-        wq = np.asarray(omega, float).reshape(-1)
-        bq = np.broadcast_to(np.asarray(direction, float), wq.shape)
-        ww = x["wave_omega"].values
-        bb = x["wave_direction"].values
-        if wq.min() < ww[0] * (1 - 1e-9) or wq.max() > ww[-1] * (1 + 1e-9):
-            raise InputError(
-                f"wave frequencies {wq.min():.4g}-{wq.max():.4g} rad/s outside the excitation data "
-                f"{ww[0]:.4g}-{ww[-1]:.4g} rad/s; build the vessel with a wider wave_omega."
-            )
-        vals = x.values  # (Ω, D, n)
-        if bb.size == 1:
-            if not np.allclose(np.angle(np.exp(1j * (bq - bb[0]))), 0.0, atol=1e-9):
-                raise InputError(
-                    f"the excitation is known at β = {bb[0]:.4g} rad only; got directions "
-                    f"{np.unique(bq)}; build the vessel with headings that cover them."
-                )
-            per = vals[:, 0, :]
-            return np.stack(
-                [
-                    np.interp(wq, ww, per[:, k].real) + 1j * np.interp(wq, ww, per[:, k].imag)
-                    for k in range(per.shape[1])
-                ],
-                axis=1,
-            )
-        # directions onto the grid's turn [bb0, bb0 + 2π); periodic when the grid closes the circle
-        bq = bb[0] + np.mod(bq - bb[0], 2 * math.pi)
-        closes = bb[-1] - bb[0] >= 2 * math.pi - 1e-9
-        if closes:
-            bq = np.where(bq > bb[-1], bq - 2 * math.pi, bq)
-        elif bq.max() > bb[-1] + 1e-9:
-            raise InputError(
-                f"wave directions up to {math.degrees(float(bq.max())):.4g} deg (taken onto "
-                f"[{math.degrees(bb[0]):.4g}, {math.degrees(bb[0]) + 360:.4g}) deg) lie outside the "
-                f"excitation headings {np.round(np.degrees(bb), 4).tolist()} deg; build the vessel with "
-                "headings that cover the sea's spread."
-            )
-        bq = np.clip(bq, bb[0], bb[-1])
-        out = np.zeros((wq.size, vals.shape[2]), complex)
-        for k in range(vals.shape[2]):
-            for part, f in ((1.0, np.real), (1j, np.imag)):
-                itp = interpolate.RegularGridInterpolator((ww, bb), f(vals[:, :, k]), bounds_error=True)
-                out[:, k] += part * itp(np.stack([wq, bq], axis=1))
-        return out
+        parts) in ω and β from the hydro dataset; e^{+iω_e t}, phase at the origin
+        (:func:`seakeep.sim.excitation.excitation_at`)."""
+        return excitation_at(self.hydro, omega, direction)
 
     def rao(self, wave_omega, wave_direction) -> xr.DataArray:
         """The frequency-domain RAO of this model (its fitted A(ω), B(ω), C∞ and the same
@@ -295,61 +337,6 @@ class VesselModel:
             + 1j * we * (b[0] + self.damping_matrix_extra())
             + self.stiffness
         )
-
-
-def _matrices(ds, mass, model, dofs, *, g, course_keeping) -> tuple:
-    """(mass (n, n), restoring (n, n), course-keeping damping (n, n)) of the simulated DOFs."""
-    idx = list(dof_indices(dofs))
-    mm = mass.mass_matrix[np.ix_(idx, idx)]
-    c = ds["hydrostatic_stiffness"].values.copy()
-    if not ds.attrs.get("stiffness_includes_gravity", 0):
-        c = c + mass.gravity_stiffness(g)[np.ix_(idx, idx)]
-    cdamp = np.zeros_like(c)
-    if course_keeping is not None:
-        tc = float(course_keeping)
-        if not (math.isfinite(tc) and tc > 0):
-            raise InputError(f"course_keeping is a period in seconds > 0; got {course_keeping!r}.")
-        for name in ("Sway", "Yaw"):
-            if name in dofs:
-                k = dofs.index(name)
-                m_k = mm[k, k] + model.added_mass_inf[k, k]
-                c[k, k] += m_k * (2 * math.pi / tc) ** 2
-                cdamp[k, k] += 2 * 0.7 * math.sqrt(m_k * m_k * (2 * math.pi / tc) ** 2)
-    return mm, c, cdamp
-
-
-def _sources(theory, model, course_keeping) -> dict:
-    """Which theory gave which part, and the fit's size and quality."""
-    r2 = min(np.nanmin(np.diag(model.report.r2_added_mass)), np.nanmin(np.diag(model.report.r2_damping)))
-    sources = {
-        "radiation": theory,
-        "excitation": "stf",
-        "fit": f"{model.report.n_poles} poles, R² diagonal >= {r2:.4f}",
-    }
-    if course_keeping is not None:
-        sources["course_keeping"] = (
-            f"sway and yaw springs and dampers, period {float(course_keeping):g} s, 0.7 critical"
-        )
-    return sources
-
-
-def _warn_unstable(growth, *, theory, u, model, dofs) -> None:
-    cause = (
-        "with sway and yaw and nothing to keep the course (no rudder or autopilot in the model), a "
-        "directionally unstable hull drifts off — add course keeping, or simulate heave and pitch"
-        if {"Sway", "Yaw"} & set(dofs)
-        else "the ordinary strip method's coefficients at speed fit no causal model: use theory='stf' or "
-        "'2.5d-linear'"
-        if theory == "strip"
-        else "check the fit report (vessel.radiation.report)"
-    )
-    warnings.warn(
-        f"the Cummins system of this vessel is unstable: an eigenvalue with real part {growth:.3g} 1/s > 0 "
-        f"({theory} radiation at U = {u:.3g} m/s, fit passivity margin {model.report.passivity_margin:.3g}); "
-        f"a simulation will grow without bound. {cause}.",
-        SeakeepWarning,
-        stacklevel=4,
-    )
 
 
 #: Full-scale factor of the built-in vessel: the seed's 2 m model × 20 → a 40 m craft.

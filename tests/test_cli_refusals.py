@@ -267,7 +267,10 @@ def test_every_output_option_is_declared_for_the_check():
                 assert flag in declared, f"seakeep {name} {flag} is an output but not in output_options"
                 found.setdefault(name, set()).add(flag)
         assert declared <= found.get(name, set()), (name, declared)
-    assert found["simulate"] == {"--output", "--mcap", "--rrd"} and found["replay"] == {"--rrd"}
+    assert found["simulate"] == {"--output", "--mcap", "--rrd", "--plot"} and found["replay"] == {
+        "--rrd",
+        "--plot",
+    }
     assert _subparsers()["demo"].get_default("output_folders") == ("--out",)
 
 

@@ -16,6 +16,7 @@ from seakeep.conventions import froude_speed, knots_to_mps
 from seakeep.errors import InputError
 from seakeep.hydro import Hull, MassProperties, default_mass_properties
 from seakeep.sim import McapRecorder, RerunRecorder
+from seakeep.sim.runfile import write_run
 
 xr = lazy.module("xarray")
 
@@ -169,7 +170,7 @@ def check_netcdf_input(path, what: str, hint: str) -> Path:
         xr.open_dataset(p).close()
     except _READ_ERRORS as err:
         why = (
-            "a NetCDF-4 (HDF5) file, which the installed engines cannot read (install h5netcdf or netCDF4)"
+            "a NetCDF-4 (HDF5) file: it may be truncated or damaged, or an HDF5 file that is not NetCDF"
             if head == _HDF5
             else "it may be truncated or damaged"
         )
@@ -182,16 +183,15 @@ def check_netcdf_input(path, what: str, hint: str) -> Path:
 
 
 def write_netcdf(ds, path) -> str:
-    """Write the Dataset ``ds`` to ``path`` (NetCDF) so that ``xarray.open_dataset`` opens it
-    again; returns "" or a note, for the "wrote" line, of what was left out.
+    """Write the Dataset ``ds`` to ``path`` so that ``xarray.open_dataset`` opens it again: a
+    NetCDF-4 (HDF5) file, its big variables compressed, ``units`` on the run's variables
+    (:func:`seakeep.sim.runfile.write_run`; a hydro dataset or a radiation model carries its own);
+    returns "" or a note, for the "wrote" line, of what was left out.
 
-    A NetCDF-3 file (the format of xarray's scipy engine, the only one installed) cannot hold a
-    dimension of length 0: its header gives the record (unlimited) dimension the length 0, so a
-    fixed dimension of length 0 is written without complaint and read back as the record dimension,
-    and a variable that has it second (``actuator`` (time, actuator_input) of a vessel without
-    actuators) makes the file unreadable. Variables on a zero-length dimension hold no values: they
-    are left out (on every engine, so that the files do not depend on what is installed), and the
-    attribute ``empty_variables`` lists them with their dimensions, e.g.
+    Variables on a zero-length dimension (``actuator`` (time, actuator_input) of a vessel without
+    actuators) hold no values: they are left out, as in the NetCDF-3 files of earlier versions (a
+    NetCDF-3 header gives the record dimension the length 0, so such a file was unreadable), and
+    the attribute ``empty_variables`` lists them with their dimensions, e.g.
     ``"actuator(time, actuator_input) command(time, actuator_input) actuator_input(actuator_input)"``.
     """
     empty = {d for d, n in ds.sizes.items() if n == 0}
@@ -200,12 +200,12 @@ def write_netcdf(ds, path) -> str:
     if dropped:
         listed = " ".join(f"{n}({', '.join(ds.variables[n].dims)})" for n in dropped)
         out = ds.drop_vars(dropped).assign_attrs(empty_variables=listed)
-    out.to_netcdf(path)
+    write_run(out, path)
     if not dropped:
         return ""
     return (
-        f" (without {', '.join(dropped)}: the dimension {', '.join(sorted(empty))} has length 0, which "
-        "NetCDF-3 cannot store; the attribute empty_variables lists them)"
+        f" (without {', '.join(dropped)}: the dimension {', '.join(sorted(empty))} has length 0; left "
+        "out as NetCDF-3 files could not store it; the attribute empty_variables lists them)"
     )
 
 

@@ -1,6 +1,8 @@
 """The TOML configuration of ``seakeep simulate``, read into frozen config objects.
 
-Tables and keys ([vessel] with one speed and [sea] are required, the rest optional):
+The tables and keys, their kinds, meanings and defaults are written once, in
+:mod:`seakeep.cli.schema` (``seakeep simulate --help`` shows them as a table; examples/run.toml
+is a complete file). In short ([vessel] with one speed and [sea] are required, the rest optional):
 
 [vessel]
     ``fn`` | ``speed`` [m/s] | ``speed_kn`` (exactly one), ``theory`` ("2.5d-linear"), ``dofs``
@@ -32,6 +34,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from seakeep.cli.common import check_input_file
+from seakeep.cli.schema import DEFAULTS, EXAMPLE, MAX_SEED, SPEC
 from seakeep.cli.tomlcheck import (
     BASE_KINDS,
     TableReader,
@@ -55,47 +58,6 @@ __all__ = [
     "MAX_SEED",
 ]
 
-#: The largest seed: numpy's ``default_rng`` takes any integer ≥ 0, but the run's NetCDF-3 file
-#: (the format the installed engine writes) keeps ``seed`` as a 32-bit integer attribute.
-MAX_SEED = 2**31 - 1
-
-#: table -> key -> (kind, meaning, example value)
-SPEC = {
-    "vessel": {
-        "fn": ("positive", "the length Froude number", "0.57"),
-        "speed": ("positive", "the forward speed [m/s]", "10.0"),
-        "speed_kn": ("positive", "the forward speed [knots]", "20.0"),
-        "theory": ("text", 'the radiation theory ("2.5d-linear", "stf" or "strip")', '"2.5d-linear"'),
-        "dofs": ("dofs", f"the DOFs to simulate, of {', '.join(DOF_NAMES)}", '["Heave", "Pitch"]'),
-        "hull": ("text", "a hull offsets file, relative to the config's folder", '"hull.toml"'),
-        "vcg": ("number", "the height of G above the waterline [m]", "0.3"),
-        "course_keeping": ("positive", "the period of the course keeping in sway and yaw [s]", "20.0"),
-    },
-    "sea": {
-        "kind": ("text", 'the sea ("jonswap", "pierson_moskowitz" or "regular")', '"jonswap"'),
-        "hs": ("positive", "the significant wave height [m]", "2.0"),
-        "tp": ("positive", "the peak period [s]", "10.0"),
-        "gamma": ("gamma", "the JONSWAP peak enhancement", "3.3"),
-        "direction_deg": ("number", "the wave direction [deg], 180 = head seas", "180.0"),
-        "spreading": ("positive", "the cos-2s spreading exponent", "10.0"),
-        "amplitude": ("positive", "the amplitude of a regular wave [m]", "0.5"),
-        "omega": ("positive", "the frequency of a regular wave [rad/s]", "1.0"),
-    },
-    "run": {
-        "duration": ("positive", "the duration [s]", "600.0"),
-        "dt": ("positive", "the time step [s]", "0.05"),
-        "seed": ("seed", "the sea's random seed", "1"),
-        "n_components": ("count", "the number of wave components", "200"),
-    },
-    "controller": {
-        "kind": ("text", '"none" (actuators at rest) or "fixed"', '"fixed"'),
-        "deflection_deg": ("number", "the deflection every actuator input is held at [deg]", "5.0"),
-    },
-    "outputs": {
-        "points": ("points", "points {name = [x, y]} [m] for the accelerations", "{ bow = [16.0, 0.0] }"),
-        "variables": ("names", "the run's variables to write", '["position", "vertical_acceleration"]'),
-    },
-}
 KEYS = {table: set(keys) for table, keys in SPEC.items()}
 SPEED_KEYS = ("fn", "speed", "speed_kn")
 SEA_KINDS = ("regular", "jonswap", "pierson_moskowitz")
@@ -208,7 +170,9 @@ class SimulationConfig:
         """Read and check a configuration file; raises :class:`~seakeep.errors.InputError` naming
         every problem it has."""
         path = check_input_file(
-            path, "the configuration", "a TOML file; seakeep simulate --help lists its tables"
+            path,
+            "the configuration",
+            f"a TOML file; seakeep simulate --help lists its tables, {EXAMPLE} is one",
         )
         cfg = _parse(path)
         _check_keys(path, cfg)
@@ -284,8 +248,8 @@ def _vessel(path: Path, r: TableReader) -> VesselConfig | None:
                 "(a path relative to the config's folder)"
             )
     common = dict(
-        theory=r.get("vessel", "theory", "2.5d-linear"),
-        dofs=tuple(r.get("vessel", "dofs", ["Heave", "Pitch"])),
+        theory=r.get("vessel", "theory", DEFAULTS["vessel"]["theory"]),
+        dofs=tuple(r.get("vessel", "dofs", DEFAULTS["vessel"]["dofs"])),
         hull=hull,
         vcg=r.get("vessel", "vcg"),
         course_keeping=r.get("vessel", "course_keeping"),
@@ -296,7 +260,7 @@ def _vessel(path: Path, r: TableReader) -> VesselConfig | None:
 
 
 def _sea(r: TableReader) -> SeaConfig | None:
-    kind = r.get("sea", "kind", "jonswap")
+    kind = r.get("sea", "kind", DEFAULTS["sea"]["kind"])
     if kind not in SEA_KINDS:
         r.problems.append(f"[sea] kind = {shown(kind)} is not one of {', '.join(SEA_KINDS)}")
         return None
@@ -304,31 +268,32 @@ def _sea(r: TableReader) -> SeaConfig | None:
     r.require("sea", needed)
     r.unused("sea", set(SPEC["sea"]) - SEA_KEYS[kind], f'with kind = "{kind}"')
     values = {k: r.get("sea", k) for k in SEA_KEYS[kind] - {"kind", "direction_deg"}}
-    direction = math.radians(r.get("sea", "direction_deg", 180.0))
+    direction = math.radians(r.get("sea", "direction_deg", DEFAULTS["sea"]["direction_deg"]))
     if any(values[k] is None for k in needed):
         return None
     if kind == "jonswap" and values["gamma"] is None:
-        values["gamma"] = 3.3
+        values["gamma"] = DEFAULTS["sea"]["gamma"]
     return SeaConfig(
         kind=kind, direction=direction, **{k: None if v is None else float(v) for k, v in values.items()}
     )
 
 
 def _run(r: TableReader) -> RunConfig:
-    duration = r.get("run", "duration", 600.0)
-    dt = r.get("run", "dt", 0.05)
+    run = DEFAULTS["run"]
+    duration = r.get("run", "duration", run["duration"])
+    dt = r.get("run", "dt", run["dt"])
     if dt > duration:
         r.problems.append(f"[run] dt = {dt} s is longer than duration = {duration} s; give dt <= duration")
     return RunConfig(
         duration=float(duration),
         dt=float(dt),
-        seed=r.get("run", "seed", 1),
-        n_components=r.get("run", "n_components", 200),
+        seed=r.get("run", "seed", run["seed"]),
+        n_components=r.get("run", "n_components", run["n_components"]),
     )
 
 
 def _controller(r: TableReader) -> ControllerConfig:
-    kind = r.get("controller", "kind", "none")
+    kind = r.get("controller", "kind", DEFAULTS["controller"]["kind"])
     if kind not in CONTROLLER_KINDS:
         r.problems.append(f'[controller] kind = {shown(kind)} is not "none" or "fixed"; give one of them')
         kind = None
@@ -336,7 +301,7 @@ def _controller(r: TableReader) -> ControllerConfig:
         r.unused(
             "controller", ("deflection_deg",), 'with kind = "none" (it is the deflection of kind = "fixed")'
         )
-    deflection = math.radians(r.get("controller", "deflection_deg", 0.0))
+    deflection = math.radians(r.get("controller", "deflection_deg", DEFAULTS["controller"]["deflection_deg"]))
     return ControllerConfig(kind=kind or "none", deflection=deflection)
 
 

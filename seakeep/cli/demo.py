@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 import math
+import sys
 import time
 from pathlib import Path
 
@@ -34,8 +35,10 @@ from seakeep.hydro.twofive import march_radiation, radiation_coefficients
 from seakeep.hydro.twofive.thin import impulsive_sway_mass
 from seakeep.retardation import fit_radiation
 from seakeep.retardation.plot import plot_fit
-from seakeep.sim import McapRecorder, RerunRecorder, Sea, default_vessel, read_log, simulate
+from seakeep.retardation.report import summary_line
+from seakeep.sim import McapRecorder, RerunRecorder, Sea, default_vessel, linearize, read_log, simulate
 from seakeep.sim.bounds import STEPS_REFUSED, STEPS_WARNED, energetic_encounter_frequency
+from seakeep.sim.plot import plot_comparison, plot_run
 from seakeep.sim.vessel import DEFAULT_SCALE, cache_dir
 from seakeep.sim.waves import realize
 
@@ -45,8 +48,17 @@ __all__ = ["run"]
 FN = 0.57
 
 
+def _bar(total: int, desc: str, show: bool):
+    """A tqdm bar of ``total`` steps (none unless ``show``)."""
+    from tqdm.auto import tqdm  # here: the tqdm package alone takes ~60 ms to import
+
+    return tqdm(total=total, desc=desc, disable=not show, unit="step", leave=False)
+
+
 def run(args) -> int:
     check_outputs(args)
+    # progress bars on a terminal only, and never with --quiet
+    show = not getattr(args, "quiet", False) and sys.stderr.isatty()
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     print(f"seakeep {seakeep.__version__} demo: the built-in fast vessel (scale {args.scale:g})")
@@ -54,12 +66,12 @@ def run(args) -> int:
     mass = default_mass_properties(scale=args.scale)
     _hull_stage(hull, mass, out)
     speed = froude_speed(FN, hull.length)
-    ds = _hydro_stage(hull, mass, speed, out)
+    ds = _hydro_stage(hull, mass, speed, out, show)
     _twofive_stage(hull, speed, out)
     _steady_and_plate_stage(hull, speed)
-    _fit_stage(ds, mass, out)
-    vessel, sea = _simulation_stage(out)
-    _ride_control_stage(vessel, sea)
+    _fit_stage(ds, mass, out, show)
+    vessel, sea = _simulation_stage(out, show)
+    _ride_control_stage(vessel, sea, out, show)
     print(
         f"\ndone: everything is in {out}/ (the env: python3 -c 'import gymnasium, seakeep.envs; "
         'gymnasium.make("seakeep/TrimTab-v0")\'; seakeep env evaluate compares the controllers)'
@@ -76,7 +88,7 @@ def _hull_stage(hull, mass, out) -> None:
     print(f"wrote {out / 'hull.json'}, {out / 'hull.toml'} and {out / 'hull.png'}")
 
 
-def _hydro_stage(hull, mass, speed, out):
+def _hydro_stage(hull, mass, speed, out, show):
     print(f"\nhydrodynamics: STF strip theory at Fn = {FN} (U = {speed:.3g} m/s), head to beam seas")
     ds, r = hydro_run(
         hull,
@@ -90,7 +102,7 @@ def _hydro_stage(hull, mass, speed, out):
         rho=RHO_SEA,
         g=G,
         sections=True,
-        progress=True,
+        progress=show,
     )
     to_netcdf(ds, out / "hydro.nc")
     plot_hydro(ds, out / "hydro.png", rao=r, title=f"built-in vessel, STF, Fn = {FN}")
@@ -171,46 +183,44 @@ def _steady_and_plate_stage(hull, speed) -> None:
         )
 
 
-def _fit_stage(ds, mass, out) -> None:
+def _fit_stage(ds, mass, out, show) -> None:
     """State-space radiation model of the demo's STF data: report, force-to-motion check, files."""
     print("\nretardation: state-space radiation model of the STF data (all five DOFs)")
-    model = fit_radiation(ds)
-    rep = model.report
-    diag = np.eye(len(model.dofs), dtype=bool)
-    print(
-        f"  {rep.n_poles} shared poles ({rep.order} states), "
-        f"slowest pole real part {rep.max_pole_real:.3g} rad/s, R² on the diagonal >= "
-        f"{min(np.nanmin(rep.r2_added_mass[diag]), np.nanmin(rep.r2_damping[diag])):.4f} "
-        f"(A and B), band {rep.band[0]:.3g}-{rep.band[1]:.3g} rad/s"
-    )
-    r0, r1 = rao(ds, mass), rao(model.applied_to(ds), mass)
-    for dof in ("Heave", "Pitch"):
-        x0, x1 = np.abs(r0.sel(dof=dof).values), np.abs(r1.sel(dof=dof).values)
-        print(
-            f"  {dof} RAO of the model against the raw A, B: "
-            f"largest difference {np.abs(x1 - x0).max() / x0.max():.2%} of the peak"
+    with _bar(3, "fit", show) as bar:
+        model = fit_radiation(ds)
+        bar.update()
+        print(f"  {summary_line(model.report, model.dofs)}")
+        r0, r1 = rao(ds, mass), rao(model.applied_to(ds), mass)
+        for dof in ("Heave", "Pitch"):
+            x0, x1 = np.abs(r0.sel(dof=dof).values), np.abs(r1.sel(dof=dof).values)
+            print(
+                f"  {dof} RAO of the model against the raw A, B: "
+                f"largest difference {np.abs(x1 - x0).max() / x0.max():.2%} of the peak"
+            )
+        bar.update()
+        model.to_dataset().to_netcdf(out / "radiation.nc")
+        plot_fit(
+            ds,
+            model,
+            out / "fit.png",
+            title="built-in vessel, STF at Fn 0.57: data against the state-space model",
         )
-    model.to_dataset().to_netcdf(out / "radiation.nc")
-    plot_fit(
-        ds,
-        model,
-        out / "fit.png",
-        title="built-in vessel, STF at Fn 0.57: data against the state-space model",
-    )
-    print(f"wrote {out / 'radiation.nc'} and {out / 'fit.png'}")
+        bar.update()
+    print(f"wrote {out / 'radiation.nc'} and {out / 'fit.png'} (A, B and K(t): data against the model)")
 
 
-def _simulation_stage(out):
+def _simulation_stage(out, show):
     """The main job's time domain: the 40 m vessel, 2.5D radiation, a 10-minute JONSWAP head sea."""
     u = froude_speed(FN, Hull.default(scale=DEFAULT_SCALE).length)
     print(
         f"\nsimulation: the built-in vessel at full scale (L = 40 m), Fn = {FN} (U = {u:.3g} m/s = "
         f"{float(mps_to_knots(u)):.1f} kn), linear 2.5D radiation with STF excitation, heave and pitch"
     )
-    vessel = default_vessel(forward_speed=u, theory="2.5d-linear", progress=True)
+    vessel = default_vessel(forward_speed=u, theory="2.5d-linear", progress=show)
     print(
-        f"  radiation model: {vessel.sources['fit']}; slowest free mode decays at "
-        f"{-vessel.max_growth_rate():.3g} 1/s (hydro and fit cached under {cache_dir()})"
+        f"  radiation model: {summary_line(vessel.radiation.report, vessel.dofs)}\n"
+        f"  slowest free mode decays at {-vessel.max_growth_rate():.3g} 1/s (hydro and fit cached under "
+        f"{cache_dir()})"
     )
     sea = Sea.jonswap(hs=2.5, tp=10.0, gamma=3.3)
     print(
@@ -223,10 +233,16 @@ def _simulation_stage(out):
         duration=600.0,
         dt=0.05,
         seed=1,
-        progress=True,
+        progress=show,
         recorders=[McapRecorder(out / "demo.mcap"), RerunRecorder(out / "demo.rrd")],
     )
     write_netcdf(run, out / "demo.nc")
+    plot_run(
+        run,
+        out / "demo.png",
+        sea=sea,
+        title="built-in vessel, 2.5D radiation, JONSWAP Hs 2.5 m Tp 10 s, head seas",
+    )
     print_summary(run)
     _read_back(run, out / "demo.mcap", sea, vessel)
     t0 = time.perf_counter()
@@ -237,8 +253,9 @@ def _simulation_stage(out):
         "forcing and the recursion in blocks of matrix products, bench/sim.py)"
     )
     print(
-        f"wrote {out / 'demo.nc'}, {out / 'demo.mcap'} (Foxglove, or: seakeep replay {out / 'demo.mcap'}) "
-        f"and {out / 'demo.rrd'} (open with: rerun {out / 'demo.rrd'})"
+        f"wrote {out / 'demo.nc'}, {out / 'demo.png'} (motions and spectra), {out / 'demo.mcap'} (Foxglove, "
+        f"or: seakeep replay {out / 'demo.mcap'} --plot run.png) and {out / 'demo.rrd'} (open with: rerun "
+        f"{out / 'demo.rrd'})"
     )
     return vessel, sea
 
@@ -262,24 +279,39 @@ def _read_back(run, path, sea, vessel) -> None:
     )
 
 
-def _ride_control_stage(vessel, sea) -> None:
+def _ride_control_stage(vessel, sea, out, show) -> None:
     """Passive tabs against the LQR and the MPC on the demo's sea: one line each."""
     print(
         "\nride control on the same sea (10 minutes, tabs at 7.5 deg passive; control step 0.05 s; "
         "passenger 10 m forward of the origin)"
     )
+    lin = linearize(vessel, outputs=["heave", "pitch"])
+    heave, trim = lin.dcgain() @ np.full(lin.ninputs, Passive(vessel).bias)
+    print(
+        f"(the LQR and MPC are designed on seakeep.sim.linearize: {lin.nstates} states, inputs "
+        f"{', '.join(lin.input_labels)}; its static response to both tabs at 7.5 deg: heave "
+        f"{heave:+.3f} m, trim {math.degrees(trim):+.2f} deg bow down)"
+    )
     print(
         f"{'controller':<10} {'MSI passenger [%]':>18} {'RMS a passenger [m/s^2]':>24} "
         f"{'RMS a bow [m/s^2]':>18} {'tab use [deg]':>14} {'wall [s]':>9}"
     )
-    base = None
+    base, runs = None, {}
     pts = {"passenger": (10.0, 0.0), "bow": (16.0, 0.0)}
     for ctl in (Passive(vessel), LQR(vessel), MPC(vessel, horizon=30)):
         t0 = time.perf_counter()
         run = simulate(
-            vessel, sea, duration=600.0, dt=0.05, seed=1, controller=ctl.for_simulate(), points=pts
+            vessel,
+            sea,
+            duration=600.0,
+            dt=0.05,
+            seed=1,
+            controller=ctl.for_simulate(),
+            points=pts,
+            progress=show,
         )
         wall = time.perf_counter() - t0
+        runs[ctl.name] = run
         m = float(run["msi"].sel(point="passenger"))
         base = m if base is None else base
         acc = run["vertical_acceleration"].values[1200:]
@@ -289,3 +321,10 @@ def _ride_control_stage(vessel, sea) -> None:
             f"{ctl.name:<10} {m:>18.2f} {np.sqrt((acc[:, 0] ** 2).mean()):>24.3f} "
             f"{np.sqrt((acc[:, 1] ** 2).mean()):>18.3f} {use:>14.2f} {wall:>9.2f}{rel}"
         )
+    plot_comparison(
+        runs,
+        out / "ride_control.png",
+        point="passenger",
+        title="ride control on the demo's sea: passive tabs at 7.5 deg, LQR, MPC (passenger 10 m forward)",
+    )
+    print(f"wrote {out / 'ride_control.png'}")

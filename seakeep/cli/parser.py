@@ -5,8 +5,10 @@ only when it runs."""
 from __future__ import annotations
 
 import argparse
+import shutil
 
 import seakeep
+from seakeep.cli.schema import EXAMPLE, schema_table
 from seakeep.conventions import RHO_SEA, G
 
 __all__ = ["build_parser"]
@@ -24,9 +26,24 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
+class _FitHelp(argparse.HelpFormatter):
+    """The help of ``seakeep fit``, with the ``--tol`` default read from
+    :data:`seakeep.retardation.DEFAULT_TOL` only when the help is shown (importing
+    seakeep.retardation for every ``seakeep`` command line would double its start-up time)."""
+
+    def _get_help_string(self, action):
+        if action.dest != "tol":
+            return action.help
+        from seakeep.retardation import DEFAULT_TOL
+
+        return f"{action.help} (default {DEFAULT_TOL:g}: seakeep.retardation.DEFAULT_TOL)"
+
+
 def _hull_source_args(p) -> None:
     """The options that choose a hull: a file, the built-in vessel, a Wigley or Journée hull."""
-    p.add_argument("file", nargs="?", help="TOML offsets file (docs/hull_format.md)")
+    p.add_argument(
+        "file", nargs="?", help="TOML offsets, STL/OBJ/GDF mesh, CSV or PDStrip offsets (by extension)"
+    )
     p.add_argument("--default", action="store_true", help="the built-in fast vessel")
     p.add_argument("--scale", type=float, default=1.0, help="scale of the built-in vessel (1 = 2 m model)")
     p.add_argument("--wigley", type=float, nargs=3, metavar=("L", "B", "T"), help="parabolic Wigley hull [m]")
@@ -88,6 +105,7 @@ def _hydro(sub) -> None:
 def _fit(sub) -> None:
     f = sub.add_parser(
         "fit",
+        formatter_class=_FitHelp,
         help="state-space radiation model from a hydro dataset",
         description="Fit a stable state-space model of the radiation memory (with A-inf, B-inf, "
         "C-inf) to a hydro dataset and print the fit report.",
@@ -95,9 +113,7 @@ def _fit(sub) -> None:
     f.add_argument("hydro", help="hydro dataset (NetCDF written by seakeep hydro -o)")
     f.add_argument("-o", "--output", metavar="OUT.nc", help="write the radiation model (NetCDF)")
     f.add_argument("--plot", metavar="OUT.png", help="draw data against model for A, B and K(t)")
-    f.add_argument(
-        "--tol", type=float, default=0.999, help="R² to reach on every diagonal entry (default 0.999)"
-    )
+    f.add_argument("--tol", type=float, default=None, help="R² to reach on every diagonal entry of A and B")
     f.add_argument("--max-order", type=int, default=24, help="most poles (default 24)")
     f.add_argument(
         "--enforce-passivity",
@@ -110,18 +126,18 @@ def _fit(sub) -> None:
 
 
 def _simulate(sub) -> None:
+    width = min(max(shutil.get_terminal_size().columns - 2, 78), 110)
     m = sub.add_parser(
         "simulate",
         help="time-domain run of the built-in vessel from a TOML config",
-        description="Simulate the built-in 40 m vessel (or [vessel] hull = an offsets file with "
-        "vcg) in waves from a TOML configuration "
-        "([vessel] fn|speed|speed_kn, theory, dofs, course_keeping; [sea] kind, hs, tp, "
-        "gamma, direction_deg, spreading | amplitude, omega; [run] duration, dt, seed (0 to 2**31 - 1), "
-        "n_components; [controller] kind none|fixed, deflection_deg; [outputs] "
-        "variables, points = {name = [x, y]}) and print the summary (RMS, significant "
-        "values, MSI).",
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+        description="Simulate the built-in 40 m vessel (or [vessel] hull = an offsets file with vcg) in\n"
+        "waves from a TOML configuration and print the summary (RMS, significant values, MSI).\n"
+        f"{EXAMPLE} (in the source tree) is a complete configuration: seakeep simulate {EXAMPLE}\n\n"
+        "The configuration's tables and keys (SI units unless the key says deg or kn):\n\n"
+        + schema_table(width=width),
     )
-    m.add_argument("config", help="TOML configuration")
+    m.add_argument("config", help=f"TOML configuration (e.g. {EXAMPLE})")
     m.add_argument("-o", "--output", metavar="OUT.nc", help="write the run (NetCDF)")
     m.add_argument("--quiet", action="store_true", help="no progress bar")
     m.add_argument(
@@ -130,10 +146,13 @@ def _simulate(sub) -> None:
     m.add_argument(
         "--rrd", metavar="RUN.rrd", help="log the run to a rerun recording (open with: rerun RUN.rrd)"
     )
+    m.add_argument(
+        "--plot", metavar="OUT.png", help="draw the motions, accelerations and tabs, and their spectra"
+    )
     m.set_defaults(
         command_module="seakeep.cli.simulate",
         command_function="run",
-        output_options=("--output", "--mcap", "--rrd"),
+        output_options=("--output", "--mcap", "--rrd", "--plot"),
     )
 
 
@@ -156,7 +175,12 @@ def _replay(sub) -> None:
         default=0.0,
         help="largest difference --resimulate accepts (default 0: bit-identical)",
     )
-    r.set_defaults(command_module="seakeep.cli.replay", command_function="run", output_options=("--rrd",))
+    r.add_argument(
+        "--plot", metavar="OUT.png", help="draw the motions, accelerations and tabs, and their spectra"
+    )
+    r.set_defaults(
+        command_module="seakeep.cli.replay", command_function="run", output_options=("--rrd", "--plot")
+    )
 
 
 def _env(sub) -> None:
@@ -183,6 +207,14 @@ def _env(sub) -> None:
     ev.add_argument(
         "--steps", type=int, default=2400, help="steps of 0.05 s per episode (default 2400: 120 s)"
     )
+    ev.add_argument(
+        "--policy",
+        action="append",
+        dest="policy",
+        default=None,
+        metavar="MODULE:FN",
+        help="a policy obs -> action as module:function (repeatable)",
+    )
     ev.add_argument("--json", metavar="OUT.json", help="also write the results as JSON")
     ev.set_defaults(
         command_module="seakeep.cli.env", command_function="run_evaluate", output_options=("--json",)
@@ -197,4 +229,5 @@ def _demo(sub) -> None:
     )
     d.add_argument("--out", default="seakeep-demo", help="output folder (default ./seakeep-demo)")
     d.add_argument("--scale", type=float, default=1.0, help="scale of the built-in vessel (1 = 2 m model)")
+    d.add_argument("--quiet", action="store_true", help="no progress bars")
     d.set_defaults(command_module="seakeep.cli.demo", command_function="run", output_folders=("--out",))

@@ -5,9 +5,24 @@ from __future__ import annotations
 import sys
 
 from seakeep.cli.common import check_input_file, check_outputs, print_summary
-from seakeep.sim.replay import read_log, resimulate, to_rerun
+from seakeep.errors import LogFileError
+from seakeep.sim.plot import plot_run
+from seakeep.sim.replay import read_log, rebuild_sea, resimulate, to_rerun
 
 __all__ = ["run"]
+
+
+def _plot(log, ds, path) -> None:
+    """The run's plot, with the sea's spectrum when the log's metadata describe the sea."""
+    try:
+        sea, _ = rebuild_sea(log)
+    except LogFileError as err:
+        sea = None
+        print(f"seakeep replay: the sea is not drawn ({err})", file=sys.stderr)
+    if ds.sizes["time"] < 40:
+        print(f"seakeep replay: {ds.sizes['time']} samples are too few to plot (40 or more)", file=sys.stderr)
+        return
+    print(f"wrote {plot_run(ds, path, sea=sea)}")
 
 
 def run(args) -> int:
@@ -24,6 +39,8 @@ def run(args) -> int:
     )
     if ds.sizes["time"]:
         print_summary(ds)
+    if args.plot:
+        _plot(args.log, ds, args.plot)
     if args.rrd or args.viewer:
         to_rerun(args.log, args.rrd, spawn=args.viewer)
         if args.rrd:

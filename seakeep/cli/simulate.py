@@ -16,6 +16,7 @@ from seakeep.cli.config import SimulationConfig
 from seakeep.errors import InputError
 from seakeep.hydro import Hull, MassProperties
 from seakeep.sim import Sea, VesselModel, default_trim_tabs, default_vessel, simulate, spreading
+from seakeep.sim.plot import plot_run
 from seakeep.sim.recorders.base import CHANNELS
 from seakeep.sim.vessel import DEFAULT_SCALE
 
@@ -117,6 +118,11 @@ def _controller(cfg: SimulationConfig, vessel):
 def run(args) -> int:
     cfg = SimulationConfig.from_toml(args.config)
     check_outputs(args)
+    if args.plot and int(cfg.run.duration / cfg.run.dt) + 1 < 40:
+        raise InputError(
+            f"{cfg.path}: --plot needs a run of at least 40 samples for its spectra; [run] duration = "
+            f"{cfg.run.duration:g} s at dt = {cfg.run.dt:g} s gives {int(cfg.run.duration / cfg.run.dt) + 1}."
+        )
     sea = sea_of(cfg)
     hull = _hull_of(cfg)
     _check_before_the_run(cfg, hull)
@@ -146,4 +152,6 @@ def run(args) -> int:
     for path in (args.mcap, args.rrd):
         if path:
             print(f"wrote {path}")
+    if args.plot:
+        print(f"wrote {plot_run(result, args.plot, sea=sea)}")
     return 0
