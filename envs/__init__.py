@@ -5,17 +5,24 @@ Public names
 TrimTabEnv, TrimTabVectorEnv
     ``seakeep/TrimTab-v0``: trim-tab ride control of the built-in 40 m craft in head seas,
     single and natively vectorised (registered on import; ``gymnasium.make("seakeep/TrimTab-v0")``,
-    ``gymnasium.make_vec(..., vectorization_mode="vector_entry_point")``).
+    ``gymnasium.make_vec(..., vectorization_mode="vector_entry_point")``; gymnasium's autoreset
+    modes NEXT_STEP, SAME_STEP and DISABLED, ``reset(options={"reset_mask": mask})``).
+evaluate, format_table
+    Any controller or policy (a registered name, a callable ``obs -> action``, a
+    ``"module:attr"`` string) against passive tabs on seeded episodes: ``seakeep env evaluate``.
+    (The function shadows its module's name here: import the module's other names with
+    ``from seakeep.envs.evaluate import ...``.)
 
 It may import every other part.
 """
 
 import gymnasium as gym
 
+from seakeep.envs.evaluate import evaluate, format_table
 from seakeep.envs.trimtab import TrimTabEnv
 from seakeep.envs.vector import TrimTabVectorEnv
 
-__all__ = ["TrimTabEnv", "TrimTabVectorEnv"]
+__all__ = ["TrimTabEnv", "TrimTabVectorEnv", "evaluate", "format_table"]
 
 #: steps of 0.05 s in an episode: 120 s
 MAX_EPISODE_STEPS = 2400

@@ -21,7 +21,7 @@ import math
 import gymnasium as gym
 import numpy as np
 
-import seakeep.envs  # noqa: F401  (registers seakeep/TrimTab-v0)
+import seakeep.envs  # registers seakeep/TrimTab-v0
 
 #: observation scales: heave, pitch, their rates, bow and passenger accelerations, tabs (about the bias)
 SCALE = np.array([0.5, 0.03, 0.5, 0.05, 2.0, 2.0, 0.13, 0.13])
@@ -86,22 +86,11 @@ def main(argv=None) -> int:
         elite = thetas[np.argsort(ret)[-args.elite :]]
         mean, std = elite.mean(axis=0), elite.std(axis=0) + 0.02
         print(f"iteration {it + 1:2d}: return best {ret.max():8.2f}, mean {ret.mean():8.2f}")
-    from seakeep.envs.controllers import LQR, Passive
-    from seakeep.envs.evaluate import format_table, run_episode
-    from seakeep.envs.trimtab import TrimTabEnv
-
-    env = TrimTabEnv()
-    results = {}
-    for ctl in (Passive(env.core.vessel), LQR(env.core.vessel), LinearPolicy(mean)):
-        eps = [run_episode(env, ctl, s, None, 2400) for s in range(args.episodes)]
-        results[ctl.name] = {
-            "msi": np.array([e["msi"] for e in eps]),
-            **{
-                k: float(np.mean([e[k] for e in eps]))
-                for k in ("rms_passenger", "rms_bow", "tab_use_deg", "tab_rate_deg_s")
-            },
-        }
-    print(format_table(results))
+    # any callable obs -> action is evaluated on the seeded protocol of `seakeep env evaluate`
+    results = seakeep.envs.evaluate(
+        {"passive": "passive", "lqr": "lqr", "cem": LinearPolicy(mean)}, episodes=args.episodes
+    )
+    print(seakeep.envs.format_table(results))
     np.save("cem_policy.npy", mean)
     print("wrote cem_policy.npy (the policy's parameters)")
     return 0
