@@ -22,6 +22,7 @@ from seakeep.errors import DimensionError, InputError, SeakeepWarning
 from seakeep.hydro import MassProperties
 from seakeep.hydro.dataset import check_dataset
 from seakeep.retardation.impulse import MIN_FREQUENCIES
+from seakeep.retardation.report import format_r2
 
 xr = lazy.module("xarray")
 
@@ -191,7 +192,7 @@ def fit_sources(theory, model, course_keeping, *, excitation: str = "stf") -> di
     sources = {
         "radiation": theory,
         "excitation": excitation,
-        "fit": f"{model.report.n_poles} poles, R² diagonal >= {r2:.4f}",
+        "fit": f"{model.report.n_poles} poles, R² diagonal >= {format_r2(r2)}",
     }
     if course_keeping is not None:
         sources["course_keeping"] = (

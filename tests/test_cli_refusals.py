@@ -156,11 +156,12 @@ def test_config_problems_are_named_together(capsys, config, no_simulation):
 
 @pytest.mark.parametrize("seed", [-3, -1, 2**31, 2**63, 10**30])
 def test_config_seed_outside_the_range_is_refused(capsys, config, no_simulation, seed):
-    """numpy's default_rng needs seed >= 0; the NetCDF-3 file keeps the seed as a 32-bit integer
-    attribute: 0 <= seed <= 2**31 - 1 is the range both take."""
+    """numpy's default_rng needs seed >= 0; the run's file keeps the seed as a 32-bit integer
+    attribute (as the NetCDF-3 files of earlier versions had to): 0 <= seed <= 2**31 - 1 is the range
+    both take."""
     line = _refused(capsys, "simulate", config(_toml([("run", "seed", str(seed))])))
     assert f"seed = {seed} (an integer) is not an integer 0 <= seed <= {MAX_SEED}" in line
-    assert "NetCDF-3" in line and "default_rng" in line
+    assert "32-bit integer" in line and "default_rng" in line
 
 
 @pytest.mark.parametrize("seed", [0, MAX_SEED])

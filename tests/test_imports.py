@@ -29,6 +29,10 @@ HEAVY = (
     "mcap",
     "rerun",
     "tqdm",  # its package alone takes ~60 ms: imported inside the functions that show a bar
+    "control",  # python-control: 1.4 s
+    "trimesh",
+    "h5netcdf",
+    "h5py",
 )
 ENTRY_POINTS = (
     "seakeep",

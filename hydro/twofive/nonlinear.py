@@ -27,6 +27,9 @@ interpolate = lazy.module("scipy.interpolate")
 
 __all__ = ["HullContours", "NonlinearMarch", "hull_contours", "march_nonlinear", "nonlinear_flow"]
 
+#: Stations of the nonlinear march from the bow to the stern (:func:`march_nonlinear`).
+N_STATIONS = 81
+
 
 @dataclass(frozen=True)
 class HullContours:
@@ -173,7 +176,7 @@ def march_nonlinear(
     pitch: float = 0.0,
     rho: float = 1025.0,
     g: float = 9.81,
-    n_stations: int = 81,
+    n_stations: int = N_STATIONS,
     settings: EntrySettings = EntrySettings(),
     start_fraction: float = 0.2,
     width: float | None = None,
@@ -225,14 +228,27 @@ def _nodes(s):
 
 
 def nonlinear_flow(
-    hull: Hull, *, forward_speed, heave, pitch, rho, g, settings, transom_resistance
+    hull: Hull, *, forward_speed, heave, pitch, rho, g, settings, transom_resistance, progress=False
 ) -> SteadyFlow:
     """The :class:`~seakeep.hydro.twofive.steady_flow.SteadyFlow` of the nonlinear march
     (``wave_profile`` the spray-root line; ``spray`` the per-station
-    :class:`~seakeep.hydro.twofive.spray.SprayDiagnostics`)."""
-    m = march_nonlinear(
-        hull, forward_speed=forward_speed, heave=heave, pitch=pitch, rho=rho, g=g, settings=settings
-    )
+    :class:`~seakeep.hydro.twofive.spray.SprayDiagnostics`); ``progress``: a tqdm bar over the
+    stations."""
+    from tqdm.auto import tqdm  # here: the tqdm package alone takes ~60 ms to import
+
+    with tqdm(
+        total=N_STATIONS - 1, desc="nonlinear steady flow", unit="station", disable=not progress
+    ) as bar:
+        m = march_nonlinear(
+            hull,
+            forward_speed=forward_speed,
+            heave=heave,
+            pitch=pitch,
+            rho=rho,
+            g=g,
+            settings=settings,
+            progress=lambda done: bar.update(done - bar.n),
+        )
     u = m.forward_speed
     order = np.argsort(m.x)
     xo = m.x[order]

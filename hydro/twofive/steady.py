@@ -49,6 +49,7 @@ def solve_steady(
     rho: float = 1025.0,
     g: float = 9.81,
     settings: MarchSettings = MarchSettings(),
+    progress: bool = False,
 ) -> SteadyFlow:
     """The steady flow of the 2.5D theory: wave resistance, wave profile, vertical force.
 
@@ -105,6 +106,9 @@ def solve_steady(
         :class:`~seakeep.hydro.twofive.grid.MarchSettings` (``n_body``, free-surface panels, step)
         for the linear theory; :class:`~seakeep.hydro.twofive.entry.EntrySettings` for the
         nonlinear one (default ``EntrySettings()``).
+    progress
+        Show a progress bar (tqdm) over the stations of the nonlinear march (the linear theory
+        takes a second or two and shows none).
 
     Examples
     --------
@@ -145,6 +149,7 @@ def solve_steady(
             g=g,
             settings=settings,
             transom_resistance=_transom_resistance(wet, rho=rho, g=g),
+            progress=progress,
         )
     geom = march_geometry(wet, settings.n_body, corner_deg=180.0)
     grid = _steady_grid(geom, u, g, settings)

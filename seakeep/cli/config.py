@@ -76,8 +76,8 @@ KINDS = {
     "gamma": (lambda v: is_number(v) and v >= 1, "a number >= 1 (1 is Pierson-Moskowitz)"),
     "seed": (
         lambda v: is_int(v) and 0 <= v <= MAX_SEED,
-        f"an integer 0 <= seed <= {MAX_SEED} (numpy's default_rng takes seeds >= 0; the run's NetCDF-3 "
-        "file keeps the seed as a 32-bit integer)",
+        f"an integer 0 <= seed <= {MAX_SEED} (numpy's default_rng takes seeds >= 0; the run's file "
+        "keeps the seed as a 32-bit integer attribute)",
     ),
     "dofs": (
         lambda v: distinct_strings(v) and set(v) <= set(DOF_NAMES),

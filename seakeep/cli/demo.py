@@ -68,7 +68,7 @@ def run(args) -> int:
     speed = froude_speed(FN, hull.length)
     ds = _hydro_stage(hull, mass, speed, out, show)
     _twofive_stage(hull, speed, out)
-    _steady_and_plate_stage(hull, speed)
+    _steady_and_plate_stage(hull, speed, show)
     _fit_stage(ds, mass, out, show)
     vessel, sea = _simulation_stage(out, show)
     _ride_control_stage(vessel, sea, out, show)
@@ -137,7 +137,7 @@ def _twofive_stage(hull, speed, out) -> None:
     print(f"wrote {out / 'hydro_2p5d.nc'}")
 
 
-def _steady_and_plate_stage(hull, speed) -> None:
+def _steady_and_plate_stage(hull, speed, show) -> None:
     """The linear and nonlinear steady flow of the demo vessel at the seed's trim, its dynamic
     equilibrium, and Chapman's plate in sway."""
     flow = solve_steady(hull, forward_speed=speed, pitch=-math.radians(1.62))
@@ -150,7 +150,7 @@ def _steady_and_plate_stage(hull, speed) -> None:
         f"{flow.wave_resistance:.3g} N (+ {flow.transom_resistance:.3g} N of the dry transom); "
         f"energy balance of the march: work {work:.4g} N against {flow.wake_energy:.4g} J/m left in the plane"
     )
-    nl = solve_steady(hull, forward_speed=speed, pitch=-math.radians(1.62), theory="nonlinear")
+    nl = solve_steady(hull, forward_speed=speed, pitch=-math.radians(1.62), theory="nonlinear", progress=show)
     xr_, root = nl.wave_profile
     print(
         f"nonlinear 2.5D steady flow (issue 17, not finished: docs/validation.md §4): spray root up to "
@@ -198,7 +198,7 @@ def _fit_stage(ds, mass, out, show) -> None:
                 f"largest difference {np.abs(x1 - x0).max() / x0.max():.2%} of the peak"
             )
         bar.update()
-        model.to_dataset().to_netcdf(out / "radiation.nc")
+        model.to_netcdf(out / "radiation.nc")
         plot_fit(
             ds,
             model,

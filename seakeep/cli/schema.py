@@ -23,8 +23,8 @@ __all__ = [
     "default_text",
 ]
 
-#: The largest seed: numpy's ``default_rng`` takes any integer ≥ 0, but the run's NetCDF-3 file
-#: (the format the installed engine writes) keeps ``seed`` as a 32-bit integer attribute.
+#: The largest seed: numpy's ``default_rng`` takes any integer ≥ 0, but the run's file keeps
+#: ``seed`` as a 32-bit integer attribute (as the NetCDF-3 files of earlier versions had to).
 MAX_SEED = 2**31 - 1
 
 #: The example configuration in the source tree (every table, the values it shows are the defaults).
