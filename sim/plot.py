@@ -292,6 +292,8 @@ def plot_comparison(
     for ax in axes[0, :2]:
         ax.set_xlabel("time [s]")
         ax.set_xlim(t0, t1)
+        lo, hi = ax.get_ylim()
+        ax.set_ylim(lo, hi + 0.3 * (hi - lo))  # headroom for the legend above the curves
         ax.legend(fontsize="x-small", loc="upper right", ncol=len(runs))
     fig.suptitle(title or f"{len(runs)} runs on one sea")
     return _save(fig, plt, path)

@@ -38,7 +38,11 @@ SPEC = {
         "speed_kn": ("positive", "the forward speed [knots]", "20.0"),
         "theory": ("text", 'the radiation theory: "2.5d-linear", "stf" or "strip"', '"2.5d-linear"'),
         "dofs": ("dofs", f"the DOFs to simulate, of {', '.join(DOF_NAMES)}", '["Heave", "Pitch"]'),
-        "hull": ("text", "a hull offsets file, relative to the config's folder", '"hull.toml"'),
+        "hull": (
+            "text",
+            "a hull file (TOML offsets, STL/OBJ/GDF mesh, CSV or PDSTRIP), relative to the config's folder",
+            '"hull.toml"',
+        ),
         "vcg": ("number", "the height of G above the waterline [m]", "0.3"),
         "course_keeping": ("positive", "the period of the course keeping in sway and yaw [s]", "20.0"),
     },
