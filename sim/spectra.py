@@ -17,7 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from seakeep import lazy
-from seakeep.conventions import G
+from seakeep.conventions import G, encounter_frequency
 from seakeep.errors import InputError
 from seakeep.sim.waves import Sea, spreading
 
@@ -26,7 +26,6 @@ xr = lazy.module("xarray")
 
 __all__ = [
     "encounter_spectrum",
-    "encounter_frequency_of",
     "record_spectrum",
     "run_spectra",
     "RunSpectra",
@@ -41,12 +40,6 @@ TRANSIENT = 60.0
 #: periodogram: ± nine bins of a 540 s record (about the smoothing of a Welch average of
 #: half-overlapping 100 s segments), narrow beside a sea's peak (≈ 0.3 rad/s wide at Tp 10 s).
 BANDWIDTH = 0.1
-
-
-def encounter_frequency_of(omega, direction: float, *, forward_speed: float, g: float = G) -> np.ndarray:
-    """|ω_e| = |ω − ω² U cos β / g| [rad/s] of deep-water waves of frequency ω travelling towards β."""
-    w = np.asarray(omega, float)
-    return np.abs(w - w**2 * forward_speed * math.cos(direction) / g)
 
 
 def _long_crested(sea: Sea, we: np.ndarray, direction: float, u: float, g: float) -> np.ndarray:
@@ -98,8 +91,8 @@ def encounter_spectrum(
     """
     if sea.kind == "regular":
         raise InputError(
-            "a regular sea has no spectrum; its encounter frequency is encounter_frequency_of(sea.omega, "
-            "sea.direction, forward_speed=U)."
+            "a regular sea has no spectrum; its encounter frequency is "
+            "seakeep.conventions.encounter_frequency(sea.omega, U, sea.direction)."
         )
     we = np.asarray(omega_e, float)
     if np.any(we < 0) or not np.all(np.isfinite(we)):
@@ -215,7 +208,7 @@ def run_spectra(
     if sea is None:
         return RunSpectra(omega=omega, spectra=spectra, skipped=skipped)
     if sea.kind == "regular":
-        we = float(encounter_frequency_of(sea.omega, sea.direction, forward_speed=u))
+        we = abs(float(encounter_frequency(sea.omega, u, sea.direction, g=G)))
         return RunSpectra(omega=omega, spectra=spectra, skipped=skipped, regular_omega=we)
     grid = np.linspace(0.0, float(omega[-1]), 2001)
     return RunSpectra(
