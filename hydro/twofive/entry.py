@@ -16,14 +16,13 @@ The march (Zhao & Faltinsen 1993, JFM 246, "Water entry of two-dimensional bodie
   φ along the surface and along the hull);
 * each stage of the classical fourth-order Runge–Kutta scheme solves the cross-plane problem of
   :class:`~seakeep.hydro.twofive.cross.CrossSection` (constant panels, far-field dipole);
-* after each step the chain is redistributed by arc length (cubic splines of y, z, φ), its
-  panels graded towards the hull and growing geometrically outwards;
+* after each step the chain is redistributed by arc length (cubic Hermite in y, z, φ), its
+  panels exactly ``first_panel`` next to the hull and growing geometrically outwards;
 * **the spray**: the thin jet a flared section throws up the hull is cut where its outer face
-  meets the hull at a small fluid angle (``cut_angle``): the nodes beyond the first one whose
-  segment leaves the hull at more than ``cut_angle`` are removed, and the cut face — from that
-  node to its foot on the hull — is a free-surface panel like any other (atmospheric pressure).
-  The jet's mass and momentum are lost with it; the pressure below the spray root, its peak and
-  the sectional force are insensitive to the cut (docs/validation.md §4 shows it);
+  meets the hull at less than ``cut_angle`` or has pinched off against it, and a thin air wedge
+  between the hull and the water is closed; the surface then meets the hull by the same rule
+  that places the contact node at every step (:mod:`~seakeep.hydro.twofive.spray`). The jet's
+  mass and momentum are lost with it;
 * **the spray root** (the "local solid waterline", the spray disregarded) is the first surface
   node, walking from the contact node, whose segment no longer runs down the hull;
 * **chines**: when the contact node reaches a hard chine the flow separates there: the node is
@@ -36,7 +35,6 @@ history of the body potential at the contour's material points (:meth:`WaterEntr
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -48,13 +46,24 @@ from seakeep.hydro.twofive.spray import (
     ChineWettedError,
     Contour,
     DeckWettedError,
+    close_index,
+    closing_rate,
     cut_index,
+    graded_offsets,
     grading,
     hermite,
+    hull_gap,
+    meet,
     node_derivative,
     smooth5,
     spray_root_index,
+    touch_index,
 )
+
+#: How far [panels] the contact rule extends the surface to meet the hull (:meth:`WaterEntry._contact`).
+REACH = 6.0
+#: A surface node within this fraction of the first panel of the hull touches it (:func:`touch_index`).
+TOUCH = 0.02
 
 __all__ = ["EntrySettings", "EntryState", "WaterEntry"]
 
@@ -128,6 +137,7 @@ class WaterEntry:
         self.body, self.width, self.g = body, float(width), float(g)
         self.panel_max, self.settings = float(panel_max), settings
         self.cuts = 0
+        self.closures = 0  # thin air wedges closed onto the hull
         self._smoothed = 0.0
         self.samples = ()  # the BodySample of every sub-step of the last march
 
@@ -151,12 +161,7 @@ class WaterEntry:
 
     def _chain(self, b: float, h0: float) -> np.ndarray:
         """Offsets along the surface from the contact node out to the far node (geometric)."""
-        d, h = [0.0], h0
-        while d[-1] < self.width - b:
-            d.append(d[-1] + h)
-            h = min(h * self.settings.growth, self.panel_max)
-        d = np.array(d) * ((self.width - b) / d[-1])
-        return b + d
+        return graded_offsets(b, self.width, h0, growth=self.settings.growth, largest=self.panel_max)
 
     # ----------------------------------------------------------------- one solve
     def _wetted(self, c: Contour, s_c: float):
@@ -216,39 +221,38 @@ class WaterEntry:
 
     def _contact(self, st: EntryState) -> EntryState:
         """The contact node where the surface through nodes 2 and 1, extended, meets the hull
-        (Zhao & Faltinsen 1993), with φ extrapolated along it."""
+        (Zhao & Faltinsen 1993), with φ extrapolated along it; beyond :data:`REACH` panels (a
+        surface along the hull: on the default vessel's afterbody the line met the hull 0.1 m off,
+        at the keel, and the chain folded onto it) node 1's foot."""
         c = self.body(st.t)
         oy, oz = st.y[1], st.z[1]
         dy, dz = st.y[1] - st.y[2], st.z[1] - st.z[2]
-        ay, az = c.y[:-1], c.z[:-1]
-        ey, ez = np.diff(c.y), np.diff(c.z)
-        den = dy * ez - dz * ey
-        with np.errstate(divide="ignore", invalid="ignore"):
-            lam = ((ay - oy) * ez - (az - oz) * ey) / den  # along the surface line
-            mu = ((ay - oy) * dz - (az - oz) * dy) / den  # along the hull segment
-        ok = np.isfinite(lam) & (mu >= -1e-9) & (mu <= 1 + 1e-9)
-        if not ok.any():
-            return st
-        i = np.flatnonzero(ok)[np.argmin(np.abs(lam[ok]))]
+        lam = meet(c, oy, oz, dy, dz, reach=REACH)
         y, z, phi = st.y.copy(), st.z.copy(), st.phi.copy()
-        y[0], z[0] = oy + lam[i] * dy, oz + lam[i] * dz
-        phi[0] = phi[1] + lam[i] * (phi[1] - phi[2])
+        if lam is None:
+            y[0], z[0] = (float(v) for v in c.at(c.locate(oy, oz))[:2])
+            phi[0] = phi[1]
+        else:
+            y[0], z[0] = oy + lam * dy, oz + lam * dz
+            phi[0] = phi[1] + lam * (phi[1] - phi[2])
         return EntryState(t=st.t, y=y, z=z, phi=phi)
 
     def step(self, st: EntryState, t_next: float, record=None) -> EntryState:
-        """March to t_next with RK4 sub-steps (CFL-limited), redistributing and cutting after each;
-        ``record(state, solution)`` sees the solution at the start of every sub-step."""
+        """March to t_next with RK4 sub-steps (CFL-limited: panels deforming, nodes closing on the
+        hull), tidying after each; ``record(state, solution)`` sees every sub-step's start."""
         while st.t < t_next - 1e-12 * max(1.0, abs(t_next)):
             sol, (uy, uz), k1 = self._derivative(st)
             if record is not None:
                 record(st, sol)
             ln = np.hypot(np.diff(st.y), np.diff(st.z))
             strain = np.hypot(np.diff(uy), np.diff(uz)) / ln  # the rate at which a panel deforms
-            dt = min(t_next - st.t, self.settings.cfl / max(float(strain.max()), 1e-12))
+            closing = closing_rate(sol[0], st.y, st.z, uy, uz, upto=self._upto(st.y))
+            rate = max(float(strain.max()), closing, 1e-12)
+            dt = min(t_next - st.t, self.settings.cfl / rate)
             if dt < 1e-7 * max(st.t, 1e-12) and t_next - st.t > dt:
                 raise ComputationError(
                     f"the water entry stalled at t = {st.t:.6g} s: the surface deforms at "
-                    f"{strain.max():.3g} /s, a step of {dt:.3g} s (a surface panel has collapsed); "
+                    f"{rate:.3g} /s, a step of {dt:.3g} s (a surface panel has collapsed); "
                     "a larger EntrySettings.cut_angle or another attitude may avoid it"
                 )
             k2 = self._derivative(self._advance(st, 0.5 * dt, k1))[2]
@@ -259,58 +263,69 @@ class WaterEntry:
         return st
 
     def _tidy(self, st: EntryState) -> EntryState:
-        """Put the contact node on the hull, cut the jet, redistribute. A jet whose foot passes a
-        hard chine or the deck edge is cut back to the spray root (the spray leaves the hull
-        there); a spray root that reaches either stops the march with an error."""
+        """Put the contact node on the hull, trim the surface next to it, redistribute: a jet that
+        has pinched off against the hull (:func:`~seakeep.hydro.twofive.spray.touch_index`) or
+        runs along it within the cut angle is cut, a thin air wedge is closed. A jet whose foot
+        passes a hard chine or the deck edge is cut back to the spray root (the spray leaves the
+        hull there); a spray root that reaches either stops the march with an error."""
         c = self.body(st.t)
         arc = c.arc
-        st2 = self._contact(st)
-        y, z, phi = st2.y.copy(), st2.z.copy(), st2.phi.copy()
-        s_c = c.locate(y[0], z[0])
+        st = self._contact(st)
+        s_c = c.locate(st.y[0], st.z[0])
         top = arc[-1] * (1 - 1e-9) if c.chine is None else c.chine * arc[-1]
         if s_c >= top:
-            j = spray_root_index(c, y, z, upto=self._upto(y))
-            if j == 0 or c.locate(y[j], z[j]) >= top * (1 - 1e-6):
+            j = spray_root_index(c, st.y, st.z, upto=self._upto(st.y))
+            if j == 0 or c.locate(st.y[j], st.z[j]) >= top * (1 - 1e-6):
                 if c.chine is not None:
                     raise ChineWettedError(
                         f"the spray root reached a hard chine at t = {st.t:.6g} s: the flow separates there, "
                         "which the nonlinear march does not model yet (docs/validation.md §4)"
                     )
                 raise DeckWettedError(f"the spray root reached the deck edge at t = {st.t:.6g} s")
-        else:
-            j = cut_index(c, y, z, cut_angle=self.settings.cut_angle, upto=self._upto(y))
-        keep = 0
+            self.cuts += 1
+            return self._redistribute(*self._trim(c, st, j, s_c))
+        eps, upto = self.settings.cut_angle, self._upto(st.y)
+        j = touch_index(c, st.y, st.z, gap=TOUCH * self._first(s_c), upto=upto)
         if j > 0:
             self.cuts += 1
-            s_c = c.locate(y[j], z[j])
-            py, pz = (float(v) for v in c.at(s_c)[:2])
-            if math.hypot(y[j] - py, z[j] - pz) < 0.25 * self._first(s_c):
-                j += 1  # the node is on the hull already: it becomes the contact node
-            else:
-                keep = 1  # the cut face, from the hull to node j, stays as it is
-            y, z, phi = np.r_[py, y[j:]], np.r_[pz, z[j:]], np.r_[phi[j if keep else j - 1], phi[j:]]
-        return self._redistribute(EntryState(t=st.t, y=y, z=z, phi=phi), s_c, keep)
+            st, s_c = self._trim(c, st, j, s_c)
+        j = cut_index(c, st.y, st.z, cut_angle=eps, upto=upto)
+        if j > 0:
+            self.cuts += 1
+            st, s_c = self._trim(c, st, j, s_c)
+        else:
+            j = close_index(c, st.y, st.z, cut_angle=eps, upto=upto)
+            if j > 0:
+                self.closures += 1
+                st, s_c = self._trim(c, st, j, s_c)
+        return self._redistribute(st, s_c)
 
-    def _redistribute(self, st: EntryState, s_c: float, keep: int) -> EntryState:
-        """Nodes by arc length, graded outwards from ``first_panel``; the first ``keep`` + 1 nodes
-        (the cut face's ends: a corner of the chain) stay, the rest is interpolated beyond them."""
+    def _trim(self, c: Contour, st: EntryState, j: int, s_c: float):
+        """The surface from node j on, and the contact node's arc length [m]: node j's foot if it
+        lies on the hull, else where the surface from node j meets it (the contact rule)."""
+        y, z = st.y, st.z
+        gap, s_j = hull_gap(c, y[j], z[j])
+        if gap < TOUCH * self._first(s_c):
+            fy, fz = (float(v) for v in c.at(s_j)[:2])
+            st = EntryState(t=st.t, y=np.r_[fy, y[j + 1 :]], z=np.r_[fz, z[j + 1 :]], phi=st.phi[j:])
+        else:  # node 0 holds the place of the contact node that _contact puts
+            y, z = np.r_[0.0, y[j:]], np.r_[0.0, z[j:]]
+            st = self._contact(EntryState(t=st.t, y=y, z=z, phi=np.r_[st.phi[j], st.phi[j:]]))
+        return st, c.locate(st.y[0], st.z[0])
+
+    def _redistribute(self, st: EntryState, s_c: float) -> EntryState:
+        """Nodes by arc length, the panels ``first_panel`` next to the hull and growing outwards
+        (:func:`~seakeep.hydro.twofive.spray.graded_offsets`), the contact and far nodes kept."""
         ln = np.hypot(np.diff(st.y), np.diff(st.z))
         s = np.concatenate([[0.0], np.cumsum(ln)])
-        h0 = self._first(s_c)
-        a = s[keep]
-        d, h = [a], h0
-        while d[-1] < s[-1]:
-            d.append(d[-1] + h)
-            h = min(h * self.settings.growth, self.panel_max)
-        d = a + (np.array(d) - a) * ((s[-1] - a) / (d[-1] - a))
+        d = graded_offsets(0.0, s[-1], self._first(s_c), growth=self.settings.growth, largest=self.panel_max)
         f = np.stack([st.y, st.z, st.phi])
         if self.settings.smooth and st.t >= self._smoothed * (1 + self.settings.smooth):
             self._smoothed = st.t
             f = smooth5(f)
-        new = hermite(s[keep:], f[:, keep:], d)
-        new[:, 0], new[:, -1] = f[:, keep], (st.y[-1], 0.0, st.phi[-1])
-        yy, zz, pp = np.concatenate([f[:, :keep], new], axis=1)
-        return EntryState(t=st.t, y=yy, z=zz, phi=pp)
+        new = hermite(s, f, d)
+        new[:, 0], new[:, -1] = f[:, 0], (st.y[-1], 0.0, st.phi[-1])
+        return EntryState(t=st.t, y=new[0], z=new[1], phi=new[2])
 
     # ----------------------------------------------------------------- the pressure
     def sample(self, st: EntryState, sol) -> BodySample:
@@ -320,7 +335,9 @@ class WaterEntry:
         mid = 0.5 * (lab[:-1] + lab[1:])
         _, _, vy, vz = c.at(mid * c.arc[-1])
         j = spray_root_index(c, st.y, st.z, upto=self._upto(st.y))
-        root = tuple(float(v) for v in c.at(c.locate(st.y[j], st.z[j]))[:2])
+        s_root = min(c.locate(st.y[j], st.z[j]), s_nodes[-1])
+        root = tuple(float(v) for v in c.at(s_root)[:2])
+        below = np.clip((s_root - s_nodes[:-1]) / np.diff(s_nodes), 0.0, 1.0)
         dt = 1e-4 * max(st.t, 1e-9)
         ca, cb = self.body(st.t + dt), self.body(max(st.t - dt, 0.0))
         span = st.t + dt - max(st.t - dt, 0.0)
@@ -342,6 +359,7 @@ class WaterEntry:
             spray_root=root,
             contact=(float(st.y[0]), float(st.z[0])),
             cuts=self.cuts,
+            below=below,
             arc=arc,
             calm=calm,
             stretch=stretch,
@@ -373,7 +391,8 @@ class WaterEntry:
         keep(st, sol)
         self.samples = tuple(hist)
         ts = np.array([h.t for h in hist])
-        return [hull_pressure(hist, int(np.argmin(np.abs(ts - tk))), window=window, rho=rho) for tk in times]
+        near = [int(np.argmin(np.abs(ts - tk))) for tk in times]
+        return [hull_pressure(hist, k, window=window, rho=rho, g=self.g) for k in near]
 
     def _upto(self, y) -> int:
         """How far along the surface the jet and the spray root are looked for."""

@@ -6,6 +6,16 @@ less V·∇φ, V the contour's velocity there. Dφ/Dt is the slope of a least-sq
 through the body potentials of the march's sub-steps around the instant. (A boundary-value problem
 for ∂φ/∂t, whose surface data −½|∇φ|² are needed where the cut jet's velocities are least
 accurate, gave the wedge-entry force 28 % high: docs/validation.md §4.)
+
+The hull above the spray root is under the jet, which is at the atmospheric pressure (a thin
+jet's pressure is of the order of its thickness times its curvature): there the dynamic pressure is
+ρ g z, the hydrostatic part cancelled. The computed pressure there is a small difference of φ_t and
+½|∇φ|², each some twenty times ½ρV² on a 30° wedge (the fluid runs up the cut jet's stub at about
+6 V), and it follows the cut: on the 30° V-prism it fell to −9 ½ρV² before some cuts, and the
+force of the sub-steps scattered by ± 1.6 % (−7.3 … +3.0 %) about the similarity solution's; with
+the hull above the spray root atmospheric (:attr:`BodySample.below`), by ± 0.45 % (−0.5 … +1.6 %).
+Where the sheet above the spray root is resolved, the computed pressure is already ρ g z: on the
+Wigley hulls at Fn 1 the rule changes the wave resistance by 0.6 % (B/L 0.05: 1.896 → 1.885 N).
 """
 
 from __future__ import annotations
@@ -22,8 +32,9 @@ class BodySample:
     """The wetted contour's solution at one sub-step of the march: the time [s], the panels'
     material labels (fractional arc length of the whole contour), φ on them [m²/s], φ at the
     contact node, their midpoints, unit normals (into the fluid) and lengths [m], the body flux
-    V·N and contour velocity [m/s], and the spray root, contact node and cut count; the contour's
-    whole arc length S and its arc s₀ below the calm level [m], and Ṡ/S − ṡ₀/s₀ [1/s]."""
+    V·N and contour velocity [m/s], and the spray root, contact node and cut count; the fraction of
+    each panel below the spray root (``below``, None: all of it); the contour's whole arc length S
+    and its arc s₀ below the calm level [m], and Ṡ/S − ṡ₀/s₀ [1/s]."""
 
     t: float
     label: np.ndarray
@@ -40,6 +51,7 @@ class BodySample:
     spray_root: tuple
     contact: tuple
     cuts: int
+    below: np.ndarray | None = None
     arc: float = 1.0
     calm: float = 1.0
     stretch: float = 0.0
@@ -56,7 +68,8 @@ class EntrySolution:
         fields are also readable here: ``t``, ``body_y``/``body_z`` (the panel midpoints [m]),
         ``normal_y``, ``normal_z``, ``length``, ``flux``, ``spray_root``, ``contact``, ``cuts``.
     pressure
-        (n_body,) dynamic pressure −ρ(φ_t + ½|∇φ|²) [Pa] (the calm-water −ρ g z excluded).
+        (n_body,) dynamic pressure −ρ(φ_t + ½|∇φ|²) [Pa] (the calm-water −ρ g z excluded), each
+        panel's mean with the hull above the spray root at the atmospheric pressure (ρ g z).
     vertical_force
         f3 = −2 ∫ p N_z ds [N/m], both sides, upwards.
     pressure_max_z
@@ -87,9 +100,11 @@ def tangential_derivative(sm: BodySample) -> np.ndarray:
     return np.diff(nodes) / ln
 
 
-def hull_pressure(hist, k: int, *, window: float, rho: float) -> EntrySolution:
+def hull_pressure(hist, k: int, *, window: float, rho: float, g: float = 0.0) -> EntrySolution:
     """The hull pressure at sample k of the march's samples ``hist`` (:class:`BodySample`, in
-    time order), from the samples within ± ``window`` × t of it (at least two either side)."""
+    time order), from the samples within ± ``window`` × t of it (at least two either side);
+    ``g`` [m/s²] gives the dynamic pressure ρ g z that makes the hull above the spray root
+    atmospheric."""
     ts = np.array([h.t for h in hist])
     sm = hist[k]
     near = np.flatnonzero(np.abs(ts - sm.t) <= window * sm.t)
@@ -116,6 +131,8 @@ def hull_pressure(hist, k: int, *, window: float, rho: float) -> EntrySolution:
     gy, gz = phi_s * ty + sm.flux * sm.normal_y, phi_s * tz + sm.flux * sm.normal_z
     phi_t = dphi_dt - (sm.vy * gy + sm.vz * gz)
     p = -rho * (phi_t + 0.5 * (gy * gy + gz * gz))
+    if sm.below is not None:  # atmospheric above the spray root: −ρ g z cancelled
+        p = p * sm.below + rho * g * sm.z * (1.0 - sm.below)
     f3 = -2.0 * float(np.sum(p * sm.normal_z * sm.length))
     i = int(np.argmax(p))
     zmax = float(sm.z[i])

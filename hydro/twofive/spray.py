@@ -1,12 +1,24 @@
 """The free surface next to the hull in the nonlinear water entry: the section contour, the
-surface chain's interpolation, the jet cut and the spray root (Zhao & Faltinsen 1993, JFM 246).
+surface chain's grading and interpolation, the jet cut, the closing of thin air wedges and the spray
+root (Zhao & Faltinsen 1993, JFM 246).
 
 The thin jet a flared section throws up the hull is cut where its outer face meets the hull at a
-small fluid angle (:func:`cut_index`): the nodes beyond the first one whose segment leaves the hull
-at more than the cut angle are removed, and the cut face — from that node to its foot on the hull —
-is a free-surface panel like any other (atmospheric pressure). The spray root, the "local solid
-waterline" of the spray disregarded, is the foot of the first surface node, walking from the contact
-node, whose segment no longer runs down the hull (:func:`spray_root_index`).
+small fluid angle (:func:`cut_index`): the nodes before the first one whose segment leaves the hull
+at more than the cut angle are removed, and the surface then meets the hull where that segment,
+extended, does — the rule that places the contact node at every step, so that the cut surface is
+the one the next step continues from. (Until the follow-up of issue 17 the cut face ran from that
+node to its foot on the hull; the next step's contact rule undid it at once, and the one sample in
+between — its contact 0.1 s₀ lower on the 30° V-prism, its contact potential half — entered the
+pressure's time fit.) A jet whose outer face touches the hull has pinched off there, and the water
+before that node is cut as well (:func:`touch_index`). The mirror image of a thin jet, a surface
+that leaves the contact node *up* the hull within the cut angle of it (a thin air wedge between the
+hull and the water, which the panels resolve no better), is closed the same way
+(:func:`close_index`): the water wets the hull up to the first node whose segment leaves it at
+less than 180° − the cut angle. The chain's panels next to the hull are exactly the first panel's
+size (:func:`graded_offsets`), and the march's step also limits how fast a node may close on the
+hull (:func:`closing_rate`). The spray root, the "local solid waterline" of the spray disregarded,
+is the foot of the first surface node, walking from the contact node, whose segment no longer runs
+down the hull (:func:`spray_root_index`).
 """
 
 from __future__ import annotations
@@ -23,13 +35,19 @@ __all__ = [
     "Contour",
     "DeckWettedError",
     "SprayDiagnostics",
+    "close_index",
+    "closing_rate",
     "cut_index",
     "fluid_angles",
+    "graded_offsets",
     "grading",
     "hermite",
+    "hull_gap",
+    "meet",
     "node_derivative",
     "smooth5",
     "spray_root_index",
+    "touch_index",
 ]
 
 
@@ -114,6 +132,50 @@ def grading(n: int, ratio: float) -> np.ndarray:
     return (1 - gam) * xi + gam * np.sin(0.5 * math.pi * xi)
 
 
+def graded_offsets(start: float, end: float, first: float, *, growth: float, largest: float) -> np.ndarray:
+    """Node offsets [m] along a chain from ``start`` to ``end``: panels ``first``, ``first`` ·
+    ``growth``, … up to ``largest``, exactly so from ``start``; the remainder of the length is
+    taken up by the three outermost panels alone, with the whole number of panels that needs the
+    smaller change of them.
+
+    (Scaling every panel to fit the length, as the march did before, changed the panels next to
+    the hull by up to ±25 % each time the chain gained or lost a panel — every few steps, and at a
+    length that rounding decides — and with them the resolution of the contact region.)
+    """
+    length = end - start
+    if not (first > 0 and growth > 1 and largest >= first):
+        raise ComputationError(
+            f"the free surface cannot be graded from a first panel of {first!r} m growing by {growth!r} up "
+            f"to {largest!r} m (the contact node at the keel?); expected a first panel > 0 and growth > 1."
+        )
+    h = [first]
+    while sum(h) < length:
+        h.append(min(h[-1] * growth, largest))
+    h = np.array(h)
+    if h.size > 1 and h.sum() - length > 0.5 * h[-1]:
+        h = h[:-1]
+    m = min(3, h.size)
+    h[-m:] *= (length - h[:-m].sum()) / h[-m:].sum()
+    d = start + np.concatenate([[0.0], np.cumsum(h)])
+    d[-1] = end
+    return d
+
+
+def meet(c: Contour, oy: float, oz: float, dy: float, dz: float, *, reach: float):
+    """λ of the point (oy, oz) + λ (dy, dz) nearest to (oy, oz) where the line meets the contour,
+    among |λ| ≤ ``reach``; None if it meets none there (a surface that runs along the hull)."""
+    ay, az = c.y[:-1], c.z[:-1]
+    ey, ez = np.diff(c.y), np.diff(c.z)
+    den = dy * ez - dz * ey
+    with np.errstate(divide="ignore", invalid="ignore"):
+        lam = ((ay - oy) * ez - (az - oz) * ey) / den  # along the line
+        mu = ((ay - oy) * dz - (az - oz) * dy) / den  # along the contour segment
+    ok = np.isfinite(lam) & (mu >= -1e-9) & (mu <= 1 + 1e-9) & (np.abs(lam) <= reach)
+    if not ok.any():
+        return None
+    return float(lam[np.flatnonzero(ok)[np.argmin(np.abs(lam[ok]))]])
+
+
 def hermite(s, f, q):
     """Cubic Hermite interpolation of the rows of f (K, N) given at increasing s (N,) to q, with
     the second-order node derivatives of :func:`node_derivative` as slopes (C¹, local)."""
@@ -168,6 +230,62 @@ def cut_index(c: Contour, y, z, *, cut_angle: float, upto: int) -> int:
             f"within {cut_angle} deg; refine the surface (EntrySettings.first_panel) or raise cut_angle."
         )
     return int(big[0])
+
+
+def close_index(c: Contour, y, z, *, cut_angle: float, upto: int) -> int:
+    """0 unless the surface leaves the contact node up the hull within ``cut_angle`` [deg] of it
+    and turns away within three panels (a sliver of air thinner than the cut angle between the
+    hull and the water); else the index of the first node whose segment leaves the hull at a fluid
+    angle below 180° − ``cut_angle`` (the nodes before it lie along the hull: the water wets it up
+    to there). A surface that stays so close to the hull for longer is the undisturbed surface
+    under a face of small deadrise, an air wedge the water has yet to wet, and is left alone."""
+    lim = math.pi - math.radians(cut_angle)
+    ang, _ = fluid_angles(c, y, z, min(upto, 4))
+    if ang[0] <= lim:
+        return 0
+    open_ = np.flatnonzero(ang <= lim)
+    return int(open_[0]) if open_.size else 0
+
+
+def hull_gap(c: Contour, y, z):
+    """The distance [m] of the points (y, z) from the contour (> 0 in the fluid, < 0 inside the
+    hull) and the arc lengths [m] of their feet on it."""
+    s = c.locate(y, z)
+    py, pz = c.at(s)[:2]
+    ty, tz = c.tangent(s)
+    return (y - py) * tz - (z - pz) * ty, s
+
+
+def closing_rate(c: Contour, y, z, uy, uz, *, upto: int) -> float:
+    """The largest rate [1/s] at which one of the first ``upto`` surface nodes beyond the contact
+    node, moving at (uy, uz) [m/s], closes its distance to the moving hull (0 if none does).
+
+    The march's step is a fraction of the time this takes as well as of the time in which the
+    panels deform: with the deformation alone, node 1 on the default vessel's flared bow, started
+    from rest, reached the hull within one step's Runge–Kutta stages (a panel of zero length), and
+    the march stalled.
+    """
+    n = min(upto, y.size - 1)
+    gap, s = hull_gap(c, y[1:n], z[1:n])
+    vy, vz = c.at(s)[2:]
+    ty, tz = c.tangent(s)
+    closing = -((uy[1:n] - vy) * tz - (uz[1:n] - vz) * ty)
+    ok = (gap > 0) & (closing > 0)
+    return float(np.max(closing[ok] / gap[ok])) if ok.any() else 0.0
+
+
+def touch_index(c: Contour, y, z, *, gap: float, upto: int) -> int:
+    """0 unless a surface node beyond the contact node touches the hull — lies within ``gap``
+    [m] of it, or inside it; else the last node of the first run of such nodes. There a thin jet
+    has pinched off (the water before it is cut) or a thin air gap has closed (the water wets the
+    hull up to it): in either case the surface leaves the hull from that node."""
+    n = min(upto, y.size - 1)
+    touch = hull_gap(c, y[1:n], z[1:n])[0] < gap
+    if not touch.any():
+        return 0
+    k = int(np.argmax(touch))
+    rest = np.flatnonzero(~touch[k:])
+    return 1 + k + (int(rest[0]) - 1 if rest.size else touch.size - k - 1)
 
 
 def spray_root_index(c: Contour, y, z, *, upto: int) -> int:
