@@ -70,14 +70,21 @@ class EntrySolution:
     pressure
         (n_body,) dynamic pressure −ρ(φ_t + ½|∇φ|²) [Pa] (the calm-water −ρ g z excluded), each
         panel's mean with the hull above the spray root at the atmospheric pressure (ρ g z).
+    load
+        (n_body,) the pressure in excess of the calm water's [Pa]: the dynamic pressure below the
+        calm level, p − ρ g z above it (each panel's mean), where there was no calm water whose
+        hydrostatic pressure the dynamic one leaves out — the total pressure there, zero above
+        the spray root.
     vertical_force
-        f3 = −2 ∫ p N_z ds [N/m], both sides, upwards.
+        f3 = −2 ∫ load N_z ds [N/m], both sides, upwards: with ρ g ∇ of the hull below the calm
+        level, the whole vertical force.
     pressure_max_z
         z [m] of the pressure maximum (parabola through the largest panel value and its neighbours).
     """
 
     sample: BodySample
     pressure: np.ndarray
+    load: np.ndarray
     vertical_force: float
     pressure_max_z: float
 
@@ -133,7 +140,8 @@ def hull_pressure(hist, k: int, *, window: float, rho: float, g: float = 0.0) ->
     p = -rho * (phi_t + 0.5 * (gy * gy + gz * gz))
     if sm.below is not None:  # atmospheric above the spray root: −ρ g z cancelled
         p = p * sm.below + rho * g * sm.z * (1.0 - sm.below)
-    f3 = -2.0 * float(np.sum(p * sm.normal_z * sm.length))
+    load = p - rho * g * _mean_above(sm.z, 0.5 * sm.length * sm.normal_y)
+    f3 = -2.0 * float(np.sum(load * sm.normal_z * sm.length))
     i = int(np.argmax(p))
     zmax = float(sm.z[i])
     if 0 < i < p.size - 1:
@@ -141,4 +149,14 @@ def hull_pressure(hist, k: int, *, window: float, rho: float, g: float = 0.0) ->
         den = a - 2 * b_ + c_
         off = 0.5 * (a - c_) / den if den != 0 else 0.0
         zmax = float(np.interp(i + off, np.arange(p.size), sm.z))
-    return EntrySolution(sample=sm, pressure=p, vertical_force=f3, pressure_max_z=zmax)
+    return EntrySolution(sample=sm, pressure=p, load=load, vertical_force=f3, pressure_max_z=zmax)
+
+
+def _mean_above(z_mid, half_rise):
+    """The mean of max(z, 0) [m] along straight panels with midpoints at height ``z_mid`` whose
+    ends are ``half_rise`` above and below it."""
+    lo, hi = z_mid - np.abs(half_rise), z_mid + np.abs(half_rise)
+    out = np.where(lo >= 0, z_mid, 0.0)
+    cross = (lo < 0) & (hi > 0)
+    out[cross] = hi[cross] ** 2 / (2 * (hi[cross] - lo[cross]))
+    return out

@@ -254,7 +254,7 @@ def nonlinear_flow(
     xo = m.x[order]
     sols = [m.solutions[i] for i in order]
     f3 = np.array([s.vertical_force for s in sols])
-    rx = np.array([2 * np.sum(s.pressure * s.flux / u * s.length) for s in sols])
+    rx = np.array([2 * np.sum(s.load * s.flux / u * s.length) for s in sols])
     root = np.array([s.spray_root[1] for s in sols])
     nodes = [_nodes(s) for s in sols]
     spray = SprayDiagnostics(

@@ -261,3 +261,31 @@ def test_thin_air_wedges_are_closed_and_pinched_jets_cut():
     y, z = np.array([0.1, 0.102, 0.105]), np.array([0.0, 0.0, 0.0])
     rate = closing_rate(c, y, z, np.array([0.0, -1.0, 0.0]), np.zeros(3), upto=3)
     assert rate == pytest.approx(500.0)
+
+
+@pytest.mark.parametrize("froude", [0.57, 1.14])
+def test_the_cut_spray_carries_no_force(froude):
+    """The spray is at the atmospheric pressure, so how much of it is cut must not change the
+    hull's loads (beyond the jet's momentum, which the flared default vessel's thin jet hardly has):
+    the default vessel at 1.62° trim with the jet cut at 20° and at 40°. Measured ΔF3 0.05 N
+    (Fn 0.57) and 0.89 N (Fn 1.14), 1 % of its weight at most (asserted); M5 0.5 % and 1.7 %,
+    R_w 0.3 % and 0.2 % (2 % asserted). Before the wetted hull above the calm level was booked at
+    its total pressure (it was counted at ρ g z, the dynamic pressure of a water that is not there)
+    the same cuts moved F3 by 1.4 N and 9.9 N, M5 by 5 %, R_w by 7.5 % and 66 %."""
+    hull = Hull.default()
+    u = froude * math.sqrt(9.81 * hull.length)
+    flows = [
+        solve_steady(
+            hull,
+            forward_speed=u,
+            pitch=-math.radians(1.62),
+            theory="nonlinear",
+            settings=EntrySettings(cut_angle=cut),
+        )
+        for cut in (20.0, 40.0)
+    ]
+    weight = 1025.0 * 9.81 * hull.particulars["displacement_volume"]
+    a, b = flows
+    assert abs(a.vertical_force - b.vertical_force) < 0.01 * weight
+    assert abs(a.pitch_moment - b.pitch_moment) < 0.02 * abs(a.pitch_moment)
+    assert abs(a.wave_resistance - b.wave_resistance) < 0.02 * a.wave_resistance
