@@ -15,7 +15,12 @@ excitation (when computed)
     ``(wave_omega, wave_direction, influenced_dof)``: complex amplitudes per unit wave amplitude,
     e^{+iωt}, phase referenced to the vessel-frame origin.
 restoring
-    ``hydrostatic_stiffness`` on ``(influenced_dof, radiating_dof)``.
+    ``hydrostatic_stiffness`` on ``(influenced_dof, radiating_dof)``; with the quasi-steady
+    interaction of the 2.5D theory also ``interaction_stiffness`` and its standard error
+    ``interaction_stiffness_error`` there (the restoring is their sum: :func:`restoring_stiffness`),
+    ``section_interaction_stiffness`` on ``(x, influenced_dof, radiating_dof)`` with the sections,
+    and per calm-waterline station (coordinate ``station``) ``waterline_fluid_angle`` [rad] and
+    ``waterline_exponent`` (π/(2α) − 2, the growth of the steady flow's second derivatives there).
 validity
     ``valid`` on ``(omega,)``: False where the theory does not apply (τ = ωU/g ≤ 1/4 for the 2.5D
     theory); described in the attribute ``validity``.
@@ -58,6 +63,7 @@ __all__ = [
     "to_netcdf",
     "load",
     "check_dataset",
+    "restoring_stiffness",
     "UNITS",
 ]
 
@@ -88,6 +94,12 @@ UNITS = {
     "section_radiation_damping": f"kg/(m s), kg/s, kg m/s ({_PAIRS}; per metre of hull length)",
     "section_Froude_Krylov_force": f"N/m^2, N/m ({_LOADS} per metre of hull length and of wave amplitude)",
     "section_diffraction_force": f"N/m^2, N/m ({_LOADS} per metre of hull length and of wave amplitude)",
+    "interaction_stiffness": f"N/m, N, N m/rad ({_PAIRS})",
+    "interaction_stiffness_error": f"N/m, N, N m/rad ({_PAIRS})",
+    "section_interaction_stiffness": f"N/m^2, N/m, N/rad ({_PAIRS}; per metre of hull length)",
+    "station": "m",
+    "waterline_fluid_angle": "rad",
+    "waterline_exponent": "1",
 }
 _RADIATION = ("added_mass", "radiation_damping")
 _EXCITATION = ("excitation_force", "Froude_Krylov_force", "diffraction_force")
@@ -339,6 +351,15 @@ def check_dataset(ds: xr.Dataset) -> xr.Dataset:
             f"schema_version {ds.attrs.get('schema_version')!r}; this seakeep reads {SCHEMA_VERSION}."
         )
     return ds
+
+
+def restoring_stiffness(ds: xr.Dataset) -> np.ndarray:
+    """(n, n) the restoring of a hydro dataset [N/m, N, N m/rad]: ``hydrostatic_stiffness`` plus
+    the quasi-steady ``interaction_stiffness`` when the dataset has one."""
+    c = np.asarray(ds["hydrostatic_stiffness"].values, float).copy()
+    if "interaction_stiffness" in ds:
+        c = c + np.asarray(ds["interaction_stiffness"].values, float)
+    return c
 
 
 def to_netcdf(ds: xr.Dataset, path) -> Path:

@@ -7,7 +7,7 @@ import numpy as np
 from seakeep import lazy
 from seakeep.conventions import dof_indices, vertical_arms
 from seakeep.errors import InputError
-from seakeep.hydro.dataset import check_dataset
+from seakeep.hydro.dataset import check_dataset, restoring_stiffness
 from seakeep.hydro.geometry.mass import MassProperties
 
 xr = lazy.module("xarray")
@@ -55,7 +55,7 @@ def rao(
     idx = list(dof_indices(dofs))
     g = float(ds.coords["g"])
     m = mass_properties.mass_matrix[np.ix_(idx, idx)]
-    c = ds["hydrostatic_stiffness"].values.copy()
+    c = restoring_stiffness(ds)
     if not ds.attrs.get("stiffness_includes_gravity", 0):
         c = c + mass_properties.gravity_stiffness(g)[np.ix_(idx, idx)]
     w = ds["omega"].values

@@ -11,6 +11,7 @@ from seakeep.conventions import G, dof_indices, encounter_frequency, froude_numb
 from seakeep.errors import InputError, check_option
 from seakeep.hydro.dataset import ExcitationArrays, RadiationArrays, SectionArrays, hydro_dataset
 from seakeep.hydro.geometry import Hull, hydrostatics
+from seakeep.hydro.inputs import check_gravity, check_positive, frequencies, headings
 from seakeep.hydro.strip import DOFS, StripResult, section_solutions, strip_excitation, strip_radiation
 from seakeep.hydro.twofive import (
     FN_MIN,
@@ -19,6 +20,7 @@ from seakeep.hydro.twofive import (
     march_radiation,
     radiation_coefficients,
 )
+from seakeep.hydro.twofive.quasi_steady import dataset_variables, quasi_steady
 from seakeep.hydro.twofive.validity import validity
 
 __all__ = ["solve", "THEORIES", "radiation_omega_grid", "MAX_SECTION_BYTES", "MAX_SECTION_ENTRIES"]
@@ -35,17 +37,6 @@ _BLOCK_ENTRIES = 4_000_000  # section2d.solve_sections stacks frequencies into b
 _MAX_DIRECT = 32  # distinct frequencies solved directly (strip.section_solutions' max_direct)
 
 
-def _frequencies(name, values) -> np.ndarray:
-    w = np.atleast_1d(np.asarray(values, dtype=float))
-    if w.ndim != 1 or w.size == 0:
-        raise InputError(f"{name} must be a 1-D array of frequencies [rad/s]; got shape {w.shape}.")
-    if not np.all(np.isfinite(w)) or np.any(w <= 0):
-        raise InputError(f"{name} must be finite and > 0 rad/s; got min {w.min()!r}.")
-    if np.any(np.diff(w) <= 0):
-        raise InputError(f"{name} must be strictly increasing (sorted, no duplicates).")
-    return w
-
-
 def radiation_omega_grid(
     wave_omega, wave_direction, forward_speed: float, *, g: float = G, n_min: int = 40
 ) -> np.ndarray:
@@ -55,9 +46,9 @@ def radiation_omega_grid(
     speed U (zero encounter frequencies, a ship riding with a wave, left out), with as many points
     as the wave grid and at least ``n_min``: the band the RAOs of that grid interpolate A, B in.
     """
-    _check_gravity(g)
+    check_gravity(g)
     w0 = np.atleast_1d(np.asarray(wave_omega, dtype=float))
-    beta = _headings(wave_direction)
+    beta = headings(wave_direction)
     we = np.abs(encounter_frequency(w0[:, None], forward_speed, beta[None, :], g=g))
     we = we[we > 1e-6]
     return np.geomspace(min(w0.min(), we.min()), max(w0.max(), we.max()), max(w0.size, n_min))
@@ -76,6 +67,8 @@ def solve(
     dofs=DOFS,
     keep_sections: bool = False,
     n_panels: int = 24,
+    interaction: str | None = None,
+    steady_theory: str = "linear",
     progress: bool = False,
 ):
     """Added mass, damping, restoring and wave excitation of ``hull`` at forward speed.
@@ -106,6 +99,15 @@ def solve(
         (x, wave_omega, wave_direction, influenced_dof) [per metre].
     n_panels
         Panels on each half-section of the 2D solver.
+    interaction
+        None, or "quasi-steady" (theory "2.5d-linear" only): the part of the steady–unsteady
+        interaction that survives as ω → 0, the steady force's change with heave and pitch beyond
+        the radiation theory's own (:func:`seakeep.hydro.twofive.quasi_steady.quasi_steady`), as
+        ``interaction_stiffness`` with its standard error and the waterline diagnostics per
+        station (``waterline_fluid_angle``, ``waterline_exponent``); nine steady flows more.
+        The interaction at finite ω (the seed's m_j terms) is not computed (docs/validation.md §4).
+    steady_theory
+        The steady flow of the interaction: "linear" or "nonlinear".
     progress
         Show a progress bar (tqdm) over the stages.
 
@@ -137,8 +139,9 @@ def solve(
     True
     """
     u, dofs, w = _check_inputs(hull, theory, forward_speed, dofs, omega)
-    _check_gravity(g)
-    _check_positive("rho", rho, "the water density, a finite number > 0 kg/m³ (sea water 1025, fresh 1000)")
+    _check_interaction(interaction, steady_theory, theory, u)
+    check_gravity(g)
+    check_positive("rho", rho, "the water density, a finite number > 0 kg/m³ (sea water 1025, fresh 1000)")
     waves = _waves(wave_omega, wave_direction, u, g)
     wet = hull.calm
     x = wet.x
@@ -146,7 +149,12 @@ def solve(
     _check_section_grid(hull, need, u=u, g=g, n_panels=n_panels)
     from tqdm.auto import tqdm  # here: the tqdm package alone takes ~60 ms to import
 
-    bar = tqdm(total=3 if waves else 2, desc=f"seakeep {theory}", disable=not progress, unit="stage")
+    bar = tqdm(
+        total=(3 if waves else 2) + (interaction is not None),
+        desc=f"seakeep {theory}",
+        disable=not progress,
+        unit="stage",
+    )
     sol = _section_solutions(wet, need, rho=rho, g=g, n_panels=n_panels)
     bar.update()
     march = (
@@ -157,16 +165,13 @@ def solve(
     loads = None
     if waves:
         loads = strip_excitation(
-            x,
-            sol,
-            waves.omega,
-            waves.direction,
-            forward_speed=u,
-            rho=rho,
-            g=g,
-            dofs=dofs,
+            x, sol, waves.omega, waves.direction, forward_speed=u, rho=rho, g=g, dofs=dofs,
             encounter_omega=waves.encounter,
-        )
+        )  # fmt: skip
+        bar.update()
+    qs = None
+    if interaction is not None:
+        qs = quasi_steady(hull, forward_speed=u, steady_theory=steady_theory, rho=rho, g=g, n_panels=n_panels)
         bar.update()
     bar.close()
     idx = list(dof_indices(dofs))
@@ -190,6 +195,15 @@ def solve(
         else f"{_LABELS[theory]}: no validity limit is imposed (strip theories lose "
         "accuracy at high speed and low frequency)",
     )
+    return _with_march_and_interaction(ds, march, qs, hull, dofs, rad.x if keep_sections else None)
+
+
+def _with_march_and_interaction(ds, march, qs, hull, dofs, section_x):
+    """The 2.5D theory's Froude-number attributes and the quasi-steady interaction's variables."""
+    if qs is not None:
+        extra, stations = dataset_variables(qs, hull, dofs, section_x=section_x)
+        ds = ds.assign_coords(station=stations).assign(extra)
+        ds = ds.assign_attrs(interaction="quasi-steady", interaction_steady_theory=qs.steady_theory)
     if march is None:
         return ds
     return ds.assign_attrs(
@@ -252,40 +266,6 @@ def _check_section_grid(hull, need, *, u, g, n_panels) -> None:
     )
 
 
-def _check_positive(name: str, value, expected: str) -> None:
-    """Refuse a physical constant that is not a finite number > 0 (a bool is not a number)."""
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        v = math.nan
-    if isinstance(value, bool) or not (math.isfinite(v) and v > 0):
-        raise InputError(f"{name} = {value!r}; expected {expected}.")
-
-
-def _check_gravity(g) -> None:
-    _check_positive(
-        "g",
-        g,
-        "the acceleration of gravity, a finite number > 0 m/s² (9.81 on Earth): the waves and the "
-        "encounter frequencies depend on it",
-    )
-
-
-def _headings(wave_direction) -> np.ndarray:
-    """Wave directions β [rad] as a 1-D array, refusing non-finite ones and |β| > 2π (degrees)."""
-    beta = np.atleast_1d(np.asarray(wave_direction, dtype=float))
-    if not np.all(np.isfinite(beta)):
-        raise InputError(f"wave_direction must be finite [rad]; got {beta.tolist()!r}.")
-    if beta.size and np.abs(beta).max() > 2 * math.pi:
-        bad = float(beta[np.argmax(np.abs(beta))])
-        raise InputError(
-            f"wave_direction = {bad:g} is beyond ±2π rad: headings are in radians (π = head seas); "
-            f"convert degrees with math.radians or numpy.radians ({bad:g} deg = "
-            f"{math.radians(bad):.6g} rad)."
-        )
-    return beta
-
-
 def _excitation(waves, loads) -> ExcitationArrays | None:
     if loads is None:
         return None
@@ -295,6 +275,18 @@ def _excitation(waves, loads) -> ExcitationArrays | None:
         froude_krylov_force=loads[0],
         diffraction_force=loads[1],
     )
+
+
+def _check_interaction(interaction, steady_theory, theory, u) -> None:
+    if interaction is None:
+        return
+    check_option("interaction", interaction, ("quasi-steady",))
+    check_option("steady_theory", steady_theory, ("linear", "nonlinear"))
+    if theory != "2.5d-linear" or u <= 0:
+        raise InputError(
+            f"interaction={interaction!r} is of the 2.5D theory at speed; got theory={theory!r} at "
+            f"{u:g} m/s: use theory='2.5d-linear' and forward_speed > 0."
+        )
 
 
 def _check_inputs(hull, theory, forward_speed, dofs, omega):
@@ -310,7 +302,7 @@ def _check_inputs(hull, theory, forward_speed, dofs, omega):
     dofs = tuple(dofs)
     for d in dofs:
         check_option("dofs entry", d, DOFS)
-    return u, dofs, _frequencies("omega", omega)
+    return u, dofs, frequencies("omega", omega)
 
 
 def _sections(rad: StripResult, loads) -> SectionArrays:
@@ -350,8 +342,8 @@ def _waves(wave_omega, wave_direction, u, g) -> _Waves | None:
         raise InputError("give both wave_omega and wave_direction for the excitation, or neither.")
     if wave_omega is None:
         return None
-    w0 = _frequencies("wave_omega", wave_omega)
-    beta = _headings(wave_direction)
+    w0 = frequencies("wave_omega", wave_omega)
+    beta = headings(wave_direction)
     return _Waves(omega=w0, direction=beta, encounter=encounter_frequency(w0[:, None], u, beta[None, :], g=g))
 
 

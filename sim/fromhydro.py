@@ -20,7 +20,7 @@ from seakeep import lazy
 from seakeep.conventions import dof_indices
 from seakeep.errors import DimensionError, InputError, SeakeepWarning
 from seakeep.hydro import MassProperties
-from seakeep.hydro.dataset import check_dataset
+from seakeep.hydro.dataset import check_dataset, restoring_stiffness
 from seakeep.retardation.impulse import MIN_FREQUENCIES
 from seakeep.retardation.report import format_r2
 
@@ -169,7 +169,7 @@ def vessel_matrices(ds, mass, model, dofs, *, g, course_keeping) -> tuple:
     """(mass (n, n), restoring (n, n), course-keeping damping (n, n)) of the simulated DOFs."""
     idx = list(dof_indices(dofs))
     mm = mass.mass_matrix[np.ix_(idx, idx)]
-    c = ds["hydrostatic_stiffness"].values.copy()
+    c = restoring_stiffness(ds)
     if not ds.attrs.get("stiffness_includes_gravity", 0):
         c = c + mass.gravity_stiffness(g)[np.ix_(idx, idx)]
     cdamp = np.zeros_like(c)

@@ -70,10 +70,14 @@ class FrequencyGrid:
         return cls(omega=w, wave_omega=ww, headings=np.unique(np.atleast_1d(np.asarray(headings, float))))
 
 
-def hydro_and_fit(hull, mass, u, theory, dofs, grid: FrequencyGrid, *, rho, g, fit_tol, cache, progress):
+def hydro_and_fit(
+    hull, mass, u, theory, dofs, grid: FrequencyGrid, *, rho, g, fit_tol, cache, progress, interaction=None
+):
     """The hydro dataset and the radiation model: from the build cache, or solved, fitted and
-    written to it."""
-    key = cache_key(hull, mass, u, theory, dofs, grid.omega, grid.wave_omega, grid.headings, rho, g, fit_tol)
+    written to it; ``interaction`` is :func:`~seakeep.hydro.solve`'s (None, or "quasi-steady" with
+    the linear steady flow)."""
+    named = theory if interaction is None else f"{theory}+{interaction}"
+    key = cache_key(hull, mass, u, named, dofs, grid.omega, grid.wave_omega, grid.headings, rho, g, fit_tol)
     folder = cache_dir() / key
     if cache and (folder / "hydro.nc").exists() and (folder / "radiation.nc").exists():
         return load(folder / "hydro.nc"), RadiationModel.from_netcdf(folder / "radiation.nc")
@@ -90,6 +94,7 @@ def hydro_and_fit(hull, mass, u, theory, dofs, grid: FrequencyGrid, *, rho, g, f
             rho=rho,
             g=g,
             dofs=dofs,
+            interaction=interaction,
             progress=progress,
         )
     if theory == "stf":

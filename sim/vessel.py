@@ -50,7 +50,8 @@ class VesselModel:
     mass_matrix
         (n, n) rigid-body mass about the origin [kg, kg m, kg m²].
     stiffness
-        (n, n) restoring: hydrostatic plus the mass's gravity terms.
+        (n, n) restoring: hydrostatic plus the mass's gravity terms (and the quasi-steady
+        interaction's ΔC when built with ``interaction="quasi-steady"``).
     radiation
         :class:`~seakeep.retardation.RadiationModel`: A∞, B∞, C∞ and the memory block.
     hydro
@@ -97,6 +98,7 @@ class VesselModel:
         mass: MassProperties,
         forward_speed: float,
         theory: str = "2.5d-linear",
+        interaction: str | None = None,
         dofs=("Heave", "Pitch"),
         headings=(math.pi,),
         omega=None,
@@ -125,6 +127,9 @@ class VesselModel:
             built from its zero-speed kernels and exact speed operators
             (:func:`~seakeep.retardation.strip_speed_model`) — a fit of STF's own coefficients
             at speed is unstable in the time domain.
+        interaction
+            None, or "quasi-steady" with the 2.5D theory: the steady force's change with heave and
+            pitch joins the restoring (:func:`seakeep.hydro.solve`'s ``interaction``).
         dofs
             DOFs to simulate: heave and pitch (head seas) by default, or all five.
         headings
@@ -164,7 +169,18 @@ class VesselModel:
         dof_indices(dofs)
         grid = FrequencyGrid.of(hull, u, omega=omega, wave_omega=wave_omega, headings=headings, g=g)
         ds, model = hydro_and_fit(
-            hull, mass, u, theory, dofs, grid, rho=rho, g=g, fit_tol=fit_tol, cache=cache, progress=progress
+            hull,
+            mass,
+            u,
+            theory,
+            dofs,
+            grid,
+            rho=rho,
+            g=g,
+            fit_tol=fit_tol,
+            cache=cache,
+            progress=progress,
+            interaction=interaction,
         )
         return cls._assembled(
             ds,
@@ -183,6 +199,7 @@ class VesselModel:
                 "hull": hull.name,
                 "forward_speed": u,
                 "theory": theory,
+                "interaction": interaction,
                 "dofs": list(dofs),
                 "headings": [float(b) for b in grid.headings],
                 "roll_damping": float(roll_damping),

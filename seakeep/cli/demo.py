@@ -137,8 +137,37 @@ def _twofive_stage(hull, speed, out) -> None:
             for t in ("2.5d-linear", "stf")
         ]
         print(f"{v:>11.2f}  {a[0]:>17.3f}  {a[1]:>6.3f}  {b[0]:>27.3f}  {b[1]:>6.3f}")
+    _quasi_steady_lines(hull, speed, w)
     to_netcdf(res["2.5d-linear"], out / "hydro_2p5d.nc")
     print(f"wrote {out / 'hydro_2p5d.nc'}")
+
+
+def _quasi_steady_lines(hull, speed, w) -> None:
+    """The quasi-steady interaction of the linear 2.5D theory (issue 18, item 1) on the demo hull."""
+    qs = solve(
+        hull,
+        forward_speed=speed,
+        omega=w,
+        theory="2.5d-linear",
+        dofs=("Heave", "Pitch"),
+        interaction="quasi-steady",
+    )
+    dc, err, c = (
+        qs[v].values
+        for v in ("interaction_stiffness", "interaction_stiffness_error", "hydrostatic_stiffness")
+    )
+    alpha = qs.waterline_fluid_angle.values
+    flared = int(np.sum(alpha[np.isfinite(alpha)] > math.radians(90.5)))
+    pct = 100 * np.diag(dc) / np.diag(c)
+    print(
+        "quasi-steady interaction (the linear steady flow's change with heave and pitch, less the "
+        f"radiation theory's own at omega -> 0): dC33 {dc[0, 0]:.4g} +- {err[0, 0]:.2g} N/m "
+        f"({pct[0]:+.1f} % of C33), dC55 {dc[1, 1]:.4g} +- {err[1, 1]:.2g} N m/rad ({pct[1]:+.1f} % "
+        f"of C55), dC35 {dc[0, 1]:.4g} N/rad, dC53 {dc[1, 0]:.4g} N m/m; the seed's m_j terms would "
+        f"not be integrable at the waterline of {flared} of {np.isfinite(alpha).sum()} stations "
+        "(flared, fluid angle > 90 deg): the interaction at finite omega is not computed "
+        "(docs/validation.md §4)"
+    )
 
 
 def _steady_and_plate_stage(hull, speed, show) -> None:
