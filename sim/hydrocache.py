@@ -71,12 +71,24 @@ class FrequencyGrid:
 
 
 def hydro_and_fit(
-    hull, mass, u, theory, dofs, grid: FrequencyGrid, *, rho, g, fit_tol, cache, progress, interaction=None
+    hull,
+    mass,
+    u,
+    theory,
+    dofs,
+    grid: FrequencyGrid,
+    *,
+    rho,
+    g,
+    fit_tol,
+    cache,
+    progress,
+    interaction=None,
+    steady_theory="linear",
 ):
     """The hydro dataset and the radiation model: from the build cache, or solved, fitted and
-    written to it; ``interaction`` is :func:`~seakeep.hydro.solve`'s (None, or "quasi-steady" with
-    the linear steady flow)."""
-    named = theory if interaction is None else f"{theory}+{interaction}"
+    written to it; ``interaction`` and ``steady_theory`` are :func:`~seakeep.hydro.solve`'s."""
+    named = theory if interaction is None else f"{theory}+{interaction}+{steady_theory}"
     key = cache_key(hull, mass, u, named, dofs, grid.omega, grid.wave_omega, grid.headings, rho, g, fit_tol)
     folder = cache_dir() / key
     if cache and (folder / "hydro.nc").exists() and (folder / "radiation.nc").exists():
@@ -95,6 +107,7 @@ def hydro_and_fit(
             g=g,
             dofs=dofs,
             interaction=interaction,
+            steady_theory=steady_theory,
             progress=progress,
         )
     if theory == "stf":

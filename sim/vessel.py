@@ -99,6 +99,7 @@ class VesselModel:
         forward_speed: float,
         theory: str = "2.5d-linear",
         interaction: str | None = None,
+        steady_theory: str = "linear",
         dofs=("Heave", "Pitch"),
         headings=(math.pi,),
         omega=None,
@@ -127,9 +128,10 @@ class VesselModel:
             built from its zero-speed kernels and exact speed operators
             (:func:`~seakeep.retardation.strip_speed_model`) — a fit of STF's own coefficients
             at speed is unstable in the time domain.
-        interaction
+        interaction, steady_theory
             None, or "quasi-steady" with the 2.5D theory: the steady force's change with heave and
-            pitch joins the restoring (:func:`seakeep.hydro.solve`'s ``interaction``).
+            pitch, of the "linear" or "nonlinear" steady flow, joins the restoring
+            (:func:`seakeep.hydro.solve`'s ``interaction`` and ``steady_theory``).
         dofs
             DOFs to simulate: heave and pitch (head seas) by default, or all five.
         headings
@@ -181,6 +183,7 @@ class VesselModel:
             cache=cache,
             progress=progress,
             interaction=interaction,
+            steady_theory=steady_theory,
         )
         return cls._assembled(
             ds,
@@ -200,6 +203,7 @@ class VesselModel:
                 "forward_speed": u,
                 "theory": theory,
                 "interaction": interaction,
+                "steady_theory": steady_theory,
                 "dofs": list(dofs),
                 "headings": [float(b) for b in grid.headings],
                 "roll_damping": float(roll_damping),
