@@ -20,7 +20,8 @@ restoring
     ``interaction_stiffness_error`` there (the restoring is their sum: :func:`restoring_stiffness`),
     ``section_interaction_stiffness`` on ``(x, influenced_dof, radiating_dof)`` with the sections,
     and per calm-waterline station (coordinate ``station``) ``waterline_fluid_angle`` [rad] and
-    ``waterline_exponent`` (π/(2α) − 2, the growth of the steady flow's second derivatives there).
+    ``waterline_exponent`` (π/(2α) − 2, the growth of the steady flow's second derivatives there)
+    and the flag ``waterline_m_integrable`` (α ≤ 90.5°: where the seed's m_j terms are integrable).
 validity
     ``valid`` on ``(omega,)``: False where the theory does not apply (τ = ωU/g ≤ 1/4 for the 2.5D
     theory); described in the attribute ``validity``.
@@ -100,8 +101,10 @@ UNITS = {
     "station": "m",
     "waterline_fluid_angle": "rad",
     "waterline_exponent": "1",
+    "waterline_m_integrable": "1",
 }
 _RADIATION = ("added_mass", "radiation_damping")
+_FLAGS = ("valid", "waterline_m_integrable")  # bool variables, int8 in the files
 _EXCITATION = ("excitation_force", "Froude_Krylov_force", "diffraction_force")
 
 
@@ -368,8 +371,9 @@ def to_netcdf(ds: xr.Dataset, path) -> Path:
     (:func:`seakeep.netcdf.write_dataset`); returns the path."""
     check_dataset(ds)
     out = with_units(ds, UNITS)
-    if "valid" in out:
-        out["valid"] = out["valid"].astype("int8").assign_attrs(out["valid"].attrs)
+    for name in _FLAGS:
+        if name in out:
+            out[name] = out[name].astype("int8").assign_attrs(out[name].attrs)
     return write_dataset(out, path)
 
 
@@ -377,6 +381,7 @@ def load(path) -> xr.Dataset:
     """Read a hydro dataset written by :func:`to_netcdf` (complex variables restored); NetCDF-3
     files written by earlier versions are read too."""
     ds = read_dataset(path)
-    if "valid" in ds:
-        ds["valid"] = ds["valid"].astype(bool).assign_attrs(ds["valid"].attrs)
+    for name in _FLAGS:
+        if name in ds:
+            ds[name] = ds[name].astype(bool).assign_attrs(ds[name].attrs)
     return check_dataset(ds)

@@ -287,6 +287,9 @@ def dataset_variables(qs: QuasiSteady, hull: Hull, dofs, *, section_x=None) -> d
         "interaction_stiffness_error": (pair, de),
         "waterline_fluid_angle": (("station",), alpha),
         "waterline_exponent": (("station",), expo),
+        # where the seed's m_j would be integrable along the hull: tumblehome, or wall-sided within
+        # half a degree (the quasi-steady interaction needs no m_j and is applied at every station)
+        "waterline_m_integrable": (("station",), np.isfinite(alpha) & (alpha <= math.radians(90.5))),
     }
     if section_x is not None:
         xv = np.asarray(section_x, float)

@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 
 from seakeep.errors import InputError
-from seakeep.hydro import Hull, solve
+from seakeep.hydro import Hull, load, solve, to_netcdf
 from seakeep.hydro.rao import rao
 from seakeep.hydro.twofive.quasi_steady import STENCIL, quasi_steady, stencil_slope, waterline_corners
 from seakeep.sim.builtin import default_mass_properties
@@ -74,7 +74,7 @@ def test_the_waterline_fluid_angle_of_a_v_and_of_a_wall_sided_hull():
     np.testing.assert_allclose(np.degrees(a[ok]), 90.0, atol=0.05)
 
 
-def test_solve_adds_the_interaction_to_the_restoring_and_nothing_else():
+def test_solve_adds_the_interaction_to_the_restoring_and_nothing_else(tmp_path):
     """``interaction="quasi-steady"``: A and B are the linear theory's bit for bit; the sectional
     ΔC integrates to the total (within 1 %); the RAOs are those of the linear theory with
     ``hydrostatic_stiffness`` + ΔC (to 1e-12)."""
@@ -85,6 +85,13 @@ def test_solve_adds_the_interaction_to_the_restoring_and_nothing_else():
     lin = solve(hull, **kw)
     qs = solve(hull, interaction="quasi-steady", **kw)
     assert np.array_equal(lin.added_mass.values, qs.added_mass.values)
+    # the default vessel is flared at every waterline station: the m_j would not be integrable
+    ok = np.isfinite(qs.waterline_fluid_angle.values)
+    assert not qs.waterline_m_integrable.values.any() and np.all(qs.waterline_exponent.values[ok] < -1)
+    back = load(to_netcdf(qs, tmp_path / "qs.nc"))  # the file keeps every variable, the flag a bool
+    for name in ("interaction_stiffness", "section_interaction_stiffness", "waterline_fluid_angle"):
+        np.testing.assert_array_equal(back[name].values, qs[name].values)
+    assert back.waterline_m_integrable.dtype == bool
     assert np.array_equal(lin.radiation_damping.values, qs.radiation_damping.values)
     dc = qs.interaction_stiffness.values
     sec = np.trapezoid(qs.section_interaction_stiffness.values, qs.x.values, axis=0)

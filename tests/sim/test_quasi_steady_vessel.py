@@ -35,6 +35,19 @@ def _amplitudes(run, we):
     return np.array([amp(run["position"].values[:, k]) for k in range(run.sizes["dof"])]) / eta
 
 
+def test_a_cached_build_reads_back_the_same_vessel(tmp_path, monkeypatch):
+    """The build cache writes the interaction's variables and reads them back: a second build is
+    the first's restoring exactly (the Wigley model, small and quick)."""
+    monkeypatch.setenv("SEAKEEP_CACHE", str(tmp_path))
+    hull = Hull.wigley(length=40.0, beam=4.0, draft=2.5)
+    mass = default_mass_properties(scale=DEFAULT_SCALE)
+    kw = dict(mass=mass, forward_speed=0.6 * math.sqrt(9.81 * 40.0), interaction="quasi-steady")
+    first, again = VesselModel.build(hull, **kw), VesselModel.build(hull, **kw)
+    assert any(tmp_path.iterdir())
+    np.testing.assert_array_equal(again.stiffness, first.stiffness)
+    assert again.hydro.attrs["interaction"] == "quasi-steady"
+
+
 def test_the_interaction_joins_the_restoring_and_nothing_else(vessels):
     """The two builds differ in the restoring by the dataset's ΔC exactly, and in nothing else
     of the radiation model."""
