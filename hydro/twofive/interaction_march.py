@@ -17,10 +17,19 @@ are the linear ones on z = 0 (ξ = x_bow − x),
     U ∂Φ/∂ξ = −iωΦ − gζ,    U ∂ζ/∂ξ = −iωζ + ∂Φ/∂z,    ∂Φ/∂z = ∂ψ/∂z + ∂Φ_p/∂z,
 
 the linear steady flow (solve_steady's, ∂φs/∂N = −U ∂P/∂x·N) marched alongside on the same
-stations, panels, Verlet steps and carry; Φ_p, ∂Φ_p/∂z on the surface from its surface data with
-one y-derivative D (:func:`~seakeep.hydro.twofive.interaction_terms.surface_derivatives`): sway
-Φ_p = −Dφs, ∂Φ_p/∂z = −D(φs_z); heave ∂Φ_p/∂z = −φs_zz = +D²φs. On the hull ∇φs is the
-tangential difference of the steady body potential and its flux.
+stations, panels, Verlet steps and carry. Φ_p on the surface comes from the steady surface
+data: sway Φ_p = −Dφs, ∂Φ_p/∂z = −D(φs_z), D one y-derivative
+(:func:`~seakeep.hydro.twofive.interaction_terms.surface_derivatives`); heave Φ_p = −φs_z (pitch
+x φs_z), the steady surface flux itself; on the hull ∇φs from the steady panel solution.
+
+Heave and pitch: ∂Φ_p/∂z from Φ_p's own cross-plane problem. Near the waterline point φs_z is
+singular, so ψ = Φ − Φ_p is too, and in ∂Φ/∂z = ∂ψ/∂z + ∂Φ_p/∂z two ~1/r parts must cancel. With
+∂Φ_p/∂z = −φs_zz = D²φs they did not: ∂Φ/∂z reached ~100 m/s per unit heave on the first panels
+aft (physical scale |φs_z|/T ~ 4), and the aft stiffness oscillated by thousands of N/m². Φ_p is
+harmonic, so ∂Φ_p/∂z comes from the same factorised problem as ψ's: Dirichlet Φ_p on the
+surface, Neumann ∂Φ_p/∂N = ∓c ∂(φs_z)/∂N on the hull (c = 1, −x; from the tangential
+derivatives of ∇φs, :func:`~seakeep.hydro.twofive.interaction_terms.vertical_velocity_flux`).
+∂Φ/∂z is then the flux of one panel problem for Φ. That costs one more solve per station.
 
 The identity this is built to keep: the linear steady flow satisfies its surface conditions on
 z = 0; their y-derivative shows that Φ = −φs_y, ζ = −ζs_y solves sway at ω = 0 with ψ2 = 0 —
@@ -30,24 +39,25 @@ interpolation, which is O(1) at the waterline point's singular flow: where the h
 ψ2 reaches 36–75 % of Φ_p2 and ω² ΔA22 17–19 % of C33 (a wall-sided hull and the Wigley at Fn 1).
 The sway and yaw problems therefore carry ψ = Φ − Φ_p (``carry="psi"``, the default), which
 keeps the identity exactly at ω = 0 (tests/hydro/test_interaction_march.py). Heave, pitch and
-roll carry Φ: their Φ_p holds the steady surface flux, known only after the next station's solve.
+roll carry Φ: for them Φ is the regular part and ψ the singular one. (A ψ-carry with Φ_p from a
+pre-solve of station k + 1 adds Φ_p's change over each step: Wigley K33 −254 … −1626 N/m.) Roll's
+∂Φ_p4/∂z still comes from D and D² (not checked at ω → 0).
 
 Force (2.20)–(2.23), redone in the vessel frame (p = −ρ(iω − U∂x)Φ at zero φs):
 
     T_kj = ∫ w_k [iω H[Φ_j] − U (dH[ψ_j]/dx − Λ_kj) + ρ∮ n_k ∇φs·∇ψ_j dl] dx + G_kj,
     G_k,pitch = −ρU ∫∮ n_k φs_z dl dx,   G_k,yaw = +ρU ∫∮ n_k φs_y dl dx,
 
-H[f] = ρ∮ n_k f dl, w_k the row weight (−x pitch, x yaw); the dH/dx term is integrated by parts
-as in :func:`seakeep.hydro.strip.assemble`. F_k = T_kj η_j, A = Re T/ω², B = −Im T/ω. The
-Leibniz term Λ (``fixed_points=True``) makes ρ∮ n_k ∂ψ/∂x dl the derivative at fixed points of
-the plane, as the steady solver's pressure is: without it the heave column's ω → 0 limit is
-only the stern's U H[ψ] (Wigley, Fn 1: K33 ≈ 3 N/m against −269 N/m from the steady solver);
-with it the forebody's sectional stiffness is within 1–10 % (heave) and 0.5–2.3 % (pitch) of
-−∂f3/∂η of :func:`~seakeep.hydro.twofive.steady.solve_steady`, but aft of midships, where the
-symmetric modes carry Φ over a receding waterline, it scatters and the totals do not converge
-with the panels. The ½ρ|∇φs|² part (``convective``) is in the seed's pressure; the linear steady
-solver leaves it out. With the interaction off (``interaction=False``: φs := 0) the march is
-:mod:`~seakeep.hydro.twofive.radiation`'s to rounding (~3e-15).
+H[f] = ρ∮ n_k f dl and w_k is the row weight (−x pitch, x yaw). The dH/dx term is integrated by
+parts as in :func:`seakeep.hydro.strip.assemble`. F_k = T_kj η_j, A = Re T/ω², B = −Im T/ω.
+
+Λ (``fixed_points``) makes ρ∮ n_k ∂ψ/∂x dl the derivative at fixed points of the plane, as the
+steady solver's pressure, which also leaves out the seed's ½ρ|∇φs|² (``convective``): that form
+is the default with φs on. Wigley, L 2 m, Fn 1, ω√(L/g) = 0.02, n_body 24 (rows F3, M5): −ω²A =
+[[−266.6, 367.8], [−2.5, −285.3]], solve_steady [[−268.5, 361.9], [−13.2, −285.4]]; without Λ
+K33 ≈ −0.5 N/m. With φs = 0, Λ still changes the linear theory (Wigley pitch −506 → −106 N m/rad),
+so with the interaction off the default is the strip form, and the march is
+:mod:`~seakeep.hydro.twofive.radiation`'s to ~3e-15. Not converged: the flared default vessel.
 """
 
 from __future__ import annotations
@@ -63,7 +73,12 @@ from seakeep.hydro.geometry import Hull
 from seakeep.hydro.strip import DOFS, assemble, row_weights
 from seakeep.hydro.twofive.cross import CrossSection
 from seakeep.hydro.twofive.grid import MarchSettings, march_geometry, shift, thin_geometry, verlet
-from seakeep.hydro.twofive.interaction_terms import hull_integrals, interaction_grid, surface_derivatives
+from seakeep.hydro.twofive.interaction_terms import (
+    hull_integrals,
+    interaction_grid,
+    surface_derivatives,
+    vertical_velocity_flux,
+)
 from seakeep.hydro.twofive.radiation import RadiationCoefficients
 
 __all__ = ["InteractionMarch", "march_interaction", "interaction_coefficients"]
@@ -250,10 +265,11 @@ class _ClassMarch:
         return np.stack(cols, axis=-1)
 
     def surface_particular(self, xk, bw, phis, fzs):
-        """Φ_pj and ∂Φ_pj/∂z (Nf, M) on z = 0 from the steady surface potential and flux."""
+        """Φ_pj and ∂Φ_pj/∂z (Nf, M) on z = 0 from the steady surface potential and flux; for
+        heave and pitch (Φ_p = −φs_z, x φs_z) ∂Φ_p/∂z is None: :meth:`bvp` solves for it."""
         dphi, dflux, d2phi = self.d1 @ phis, self.d1 @ fzs, self.d2 @ phis
-        if self.symmetric:  # heave −φs_z (∂z: −φs_zz = D²φs), pitch x φs_z
-            return np.stack([-fzs, xk * fzs], -1), np.stack([d2phi, -xk * d2phi], -1)
+        if self.symmetric:
+            return np.stack([-fzs, xk * fzs], -1), None
         y = bw + self.grid.mid  # sway −φs_y, roll −y φs_z (+ z φs_y = 0 on z = 0), yaw −x φs_y
         pp = np.stack([-dphi, -y * fzs, -xk * dphi], -1)
         return pp, np.stack([-dflux, y * d2phi + dphi, -xk * dflux], -1)
@@ -269,6 +285,10 @@ class _ClassMarch:
             body_s, fz_s = css.solve(flux_s[:, None], phis[:, None])
             body_s, fzs = body_s[:, 0], fz_s[:, 0]
             pp, ppz = self.surface_particular(self.grid.x[k], bw, phis, fzs)
+            if self.symmetric:  # ∂Φ_p/∂z from Φ_p's own cross-plane problem (see the docstring)
+                c = np.array([-1.0, self.grid.x[k]])
+                dn = vertical_velocity_flux(css, body_s, flux_s)[:, None] * c[None, :]
+                ppz = css.solve(dn, pp)[1]
         else:
             flux_s = body_s = np.zeros(nb)
             fzs, pp, ppz = np.zeros(nf), np.zeros((nf, nm)), np.zeros((nf, nm))
@@ -318,7 +338,7 @@ class _ClassMarch:
 
 
 def interaction_coefficients(
-    res: InteractionMarch, *, dofs=DOFS, convective: bool = True, fixed_points: bool = False
+    res: InteractionMarch, *, dofs=DOFS, convective: bool = False, fixed_points: bool | None = None
 ) -> RadiationCoefficients:
     """Added mass and damping (vessel frame, SI, e^{+iωt}) of an :class:`InteractionMarch`.
 
@@ -333,12 +353,14 @@ def interaction_coefficients(
     dofs
         DOF names (rows and columns), a subset of DOFS.
     convective
-        Keep ρ∮n_k ∇φs·∇ψ dl (the seed's pressure; the linear steady solver has no ½ρ|∇φs|²).
+        Keep ρ∮n_k ∇φs·∇ψ dl (the seed's pressure). Default False: the linear steady solver has
+        no ½ρ|∇φs|², and with it the Wigley's ω → 0 limit is off by 20–50 N/m.
     fixed_points
         Add the Leibniz term Λ: the −U∂ψ/∂x of the pressure at fixed points of the plane (the
-        steady solver's), not the strip theories' d/dx of the sectional integral. It changes
-        the linear theory too (the Wigley's linear pitch stiffness −506 → −106 N m/rad at ω → 0),
-        so the default is False (the linear march's force).
+        steady solver's), not the strip theories' d/dx of the sectional integral. Default
+        (None): ``res.interaction``. That is the steady solver's pressure when φs is on, and the
+        linear march's force exactly when φs := 0. Λ changes the linear theory too (the Wigley's
+        linear pitch stiffness −506 → −106 N m/rad at ω → 0).
 
     Returns
     -------
@@ -348,7 +370,7 @@ def interaction_coefficients(
     x = res.x[::-1]
     hp, hs, cv = res.h_phi[::-1], res.h_psi[::-1], res.convective[::-1] * float(convective)
     gi = res.steady_integrals[::-1]
-    lz = res.leibniz[::-1] * float(fixed_points)
+    lz = res.leibniz[::-1] * float(res.interaction if fixed_points is None else fixed_points)
     iw = 1j * w[None, :]
 
     def sectional(k, j):

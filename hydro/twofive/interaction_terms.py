@@ -15,7 +15,14 @@ from seakeep.errors import InputError
 from seakeep.hydro.twofive.grid import MarchGeometry, MarchSettings, SurfaceGrid, surface_and_steps
 from seakeep.hydro.twofive.validity import longest_valid_wave
 
-__all__ = ["interaction_grid", "surface_derivatives", "hull_integrals", "node_values"]
+__all__ = [
+    "interaction_grid",
+    "surface_derivatives",
+    "hull_integrals",
+    "node_values",
+    "steady_gradient",
+    "vertical_velocity_flux",
+]
 
 
 def surface_derivatives(y):
@@ -48,8 +55,7 @@ def hull_integrals(cs, px, psi, dpsi_n, body_s, flux_s) -> dict:
     ln, ny, nz, by, bz = cs.body_length, cs.normal_y, cs.normal_z, cs.body_y, cs.body_z
     s = np.cumsum(ln) - 0.5 * ln
     ty, tz = -nz, ny
-    dphis = np.gradient(body_s, s) if s.size > 1 else np.zeros_like(s)
-    gy, gz = dphis * ty + flux_s * ny, dphis * tz + flux_s * nz
+    dphis, gy, gz = steady_gradient(cs, body_s, flux_s)
     conv = dphis[:, None, None] * np.gradient(psi, s, axis=0) + flux_s[:, None, None] * dpsi_n
     pxm, pzm = 0.5 * (px[0][:-1] + px[0][1:]), 0.5 * (px[1][:-1] + px[1][1:])
     d3, d2 = -np.diff(px[0]), np.diff(px[1])  # ∂x(n3 dl), ∂x(n2 dl)
@@ -74,6 +80,40 @@ def hull_integrals(cs, px, psi, dpsi_n, body_s, flux_s) -> dict:
 
     out["particular"] = particular
     return out
+
+
+def _along(v, s, parity):
+    """d v/ds at the panel midpoints s (N,): np.gradient, with the mirror image of the keel panel
+    (at −s0, value ``parity`` · v0) as the left neighbour — the steady flow is even in y, so its
+    potential and φs_z are even along the contour through the keel, φs_y is odd."""
+    if s.size < 2:
+        return np.zeros_like(v)
+    return np.gradient(np.concatenate([[parity * v[0]], v]), np.concatenate([[-s[0]], s]))[1:]
+
+
+def steady_gradient(cs, body_s, flux_s):
+    """The steady flow's tangential derivative φs_s and its gradient (φs_y, φs_z) on the hull
+    panels (N,) from the panel potentials φs and fluxes ∂φs/∂N [m/s]: ∇φs = φs_s t + φs_N N,
+    t = (−N_z, N_y) from the keel (on the centreline) to the waterline point."""
+    ln, ny, nz = cs.body_length, cs.normal_y, cs.normal_z
+    dphis = _along(body_s, np.cumsum(ln) - 0.5 * ln, 1.0)
+    return dphis, dphis * -nz + flux_s * ny, dphis * ny + flux_s * nz
+
+
+def vertical_velocity_flux(cs, body_s, flux_s):
+    """∂(φs_z)/∂N on the hull panels (N,) [1/s]: the normal derivative of the steady flow's
+    vertical velocity — the hull data of the harmonic Φ_p3 = −φs_z (heave; pitch x φs_z), from
+    the tangential derivatives of ∇φs along the contour. With t = (t_y, t_z) and the 2D Hessian
+    traceless (φs_zz = −φs_yy), ∂s φs_y = t_y φs_yy + t_z φs_yz and ∂s φs_z = t_y φs_yz − t_z φs_yy,
+    so φs_yy = t_y ∂sφs_y − t_z ∂sφs_z, φs_yz = t_z ∂sφs_y + t_y ∂sφs_z and
+    ∂N φs_z = N_y φs_yz − N_z φs_yy."""
+    ln, ny, nz = cs.body_length, cs.normal_y, cs.normal_z
+    s = np.cumsum(ln) - 0.5 * ln
+    _, gy, gz = steady_gradient(cs, body_s, flux_s)
+    ty, tz = -nz, ny
+    sgy, sgz = _along(gy, s, -1.0), _along(gz, s, 1.0)
+    pyy, pyz = ty * sgy - tz * sgz, tz * sgy + ty * sgz
+    return ny * pyz - nz * pyy
 
 
 def node_values(v):

@@ -4,8 +4,9 @@ Oracles:
 - with φs := 0 the march is the linear 2.5D radiation march (identity of the formulation);
 - the exact translation identity of the linear steady flow: Φ = −φs_y, ζ = −ζs_y solves sway at
   ω = 0 with ψ2 = 0 on the hull, so ψ2 → 0 like ω and the interaction adds no stiffness in sway;
-- the quasi-steady limit: at ω → 0 the heave and pitch forces per metre are −∂f3/∂η of the linear
-  steady solver (finite differences of solve_steady over the attitude), in the forebody;
+- the quasi-steady limit: at ω → 0 heave and pitch tend to K = −∂F/∂η of the linear steady solver
+  (finite differences of solve_steady over the attitude), in total and per metre;
+- causality: Kramers–Kronig on A and B;
 - a prismatic hull has φs = 0, so the interaction changes nothing.
 """
 
@@ -13,9 +14,11 @@ import math
 
 import numpy as np
 import pytest
+import xarray as xr
 
 from seakeep.errors import InputError
 from seakeep.hydro import Hull
+from seakeep.hydro.causality import kramers_kronig_residual
 from seakeep.hydro.geometry.section import Section
 from seakeep.hydro.twofive.grid import MarchSettings
 from seakeep.hydro.twofive.interaction_march import interaction_coefficients, march_interaction
@@ -103,25 +106,107 @@ def test_translation_identity_curved_hulls(hull, fn, tol):
     assert abs(dt) < 1e-3 * c33
 
 
-def test_quasi_steady_limit_in_the_forebody():
-    """Wigley at Fn 1, ω √(L/g) = 0.02, 12 panels, pressure at fixed points without the quadratic
-    term (the linear steady solver's pressure): the sectional −ω² a3j equals −∂f3/∂η_j of
-    solve_steady (central differences, ±T/30, ±0.25°) over the forebody 0.3 ≤ x ≤ 0.8 m within
-    12 % in heave (0.6–9.8 %, the worst at x = 0.5 m where the reference itself is uneven:
-    −201, −199, −214 N/m² at 0.4, 0.5, 0.6 m) and 3 % in pitch (0.5–2.3 %). Aft of midships,
-    where the waterline recedes and the symmetric modes carry Φ, not ψ, the sectional values
-    scatter (the totals are not within 2 %: docs/validation.md)."""
-    hull, length = Hull.wigley(length=2.0, beam=0.2, draft=0.125), 2.0
-    u = math.sqrt(G * length)
-    w = np.array([0.02 * math.sqrt(G / length)])
-    res = march_interaction(hull, w, forward_speed=u, settings=MarchSettings(n_body=12), antisymmetric=False)
-    rc = interaction_coefficients(res, dofs=("Heave", "Pitch"), convective=False, fixed_points=True)
+WIGLEY = dict(length=2.0, beam=0.2, draft=0.125)
+#: The Wigley's x stations for the sectional comparison [m] (spacing 0.05 m).
+XS = np.linspace(-0.95, 0.95, 39)
+
+
+@pytest.fixture(scope="module")
+def wigley_steady_derivative():
+    """−∂(F3, M5)/∂(η3, η5) and −∂f3/∂η per metre at XS of solve_steady for the Wigley at Fn 1
+    (n_body 24; central differences over ±T/30 and ±0.25°, as quasi_steady's stencil, whose
+    least-squares slope gives the same K within 0.1: [[−268.6 ± 7.5, 362.1 ± 1.0],
+    [−13.2 ± 6.1, −285.3 ± 0.3]], the ± its standard error)."""
+    hull = Hull.wigley(**WIGLEY)
+    u = math.sqrt(G * 2.0)
+    k, sec = np.zeros((2, 2)), []
+    for j, (key, step) in enumerate((("heave", 0.125 / 30), ("pitch", math.radians(0.25)))):
+        f = [solve_steady(hull, forward_speed=u, **{key: s}) for s in (step, -step)]
+        k[:, j] = -np.array(
+            [f[0].vertical_force - f[1].vertical_force, f[0].pitch_moment - f[1].pitch_moment]
+        )
+        k[:, j] /= 2 * step
+        f3 = [np.interp(XS, *fi.vertical_force_per_length) for fi in f]
+        sec.append(-(f3[0] - f3[1]) / (2 * step))
+    return k, np.array(sec)
+
+
+def _low_frequency_limit(n_body, **kw):
+    """lim(−ω²A + iωB) of heave and pitch (2, 2) and the sectional −ω²a3j (X, 2) at ω√(L/g) = 0.02."""
+    hull, u = Hull.wigley(**WIGLEY), math.sqrt(G * 2.0)
+    w = np.array([0.02 * math.sqrt(G / 2.0)])
+    st = MarchSettings(n_body=n_body, **kw)
+    res = march_interaction(hull, w, forward_speed=u, settings=st, antisymmetric=False)
+    rc = interaction_coefficients(res, dofs=("Heave", "Pitch"))
+    k = -(w[0] ** 2) * rc.added_mass[0] + 1j * w[0] * rc.radiation_damping[0]
     local = -(w[0] ** 2) * rc.section_added_mass[:, 0, 0, :]
-    xs = np.linspace(0.3, 0.8, 6)
-    for j, (key, step, tol) in enumerate((("heave", 0.125 / 30, 0.12), ("pitch", math.radians(0.25), 0.03))):
-        f = [solve_steady(hull, forward_speed=u, **{key: s}).vertical_force_per_length for s in (step, -step)]
-        ref = -(np.interp(xs, *f[0]) - np.interp(xs, *f[1])) / (2 * step)
-        assert np.interp(xs, rc.x, local[:, j]) == pytest.approx(ref, rel=tol), key
+    return k, np.stack([np.interp(XS, rc.x, local[:, j]) for j in range(2)])
+
+
+def test_quasi_steady_limit_wigley(wigley_steady_derivative):
+    """The issue's criterion: at ω → 0 (ω√(L/g) = 0.02) heave and pitch of the interaction march
+    tend to the steady solver's K = −∂F/∂η. Wigley L 2 m, B 0.2 m, T 0.125 m, Fn 1, n_body 24,
+    the consistent force (Λ, no ½ρ|∇φs|²): [[−266.6, 367.8], [−2.5, −285.3]] against
+    [[−268.5, 361.9], [−13.2, −285.4]] — K33 0.7 %, K35 1.6 %, K55 0.04 %; K53 (−13.2 ± 6.1
+    itself) within 3.8 % of |K55|; iωB ≤ 1.4 % of |K33|. Before ∂Φ_p/∂z came from Φ_p's own
+    panel problem (D²φs instead) it was [[−298, 478], [54, −179]]. Sectionally (integrals over
+    the afterbody x < −0.2 m, midships, forebody x > 0.2 m): pitch −79.5 / 56.9 / 369.4 against
+    −83.1 / 56.8 / 367.3; heave −99.5 / −29.9 / −128.6 against −111.0 / −22.5 / −122.0 — the aft
+    heave 10 % low, the fore 5 % high (the reference's own aft profile moves by ~20 % with its
+    panels: peak −297, −362, −354 N/m² at n_body 12, 24, 48). The aft oscillation of the D²
+    form (thousands of N/m²) is gone: the aft heave within 12 % of max |ref| point by point."""
+    ref, sec_ref = wigley_steady_derivative
+    k, sec = _low_frequency_limit(24)
+    for i, j in ((0, 0), (0, 1), (1, 1)):
+        assert k.real[i, j] == pytest.approx(ref[i, j], rel=0.02)
+    assert abs(k.real[1, 0] - ref[1, 0]) < 0.05 * abs(ref[1, 1])
+    assert np.abs(k.imag).max() < 0.02 * abs(ref[0, 0])
+    parts = [XS < -0.2, XS > 0.2]
+    for j, tol in ((0, 0.12), (1, 0.06)):
+        for m in parts:
+            assert np.trapezoid(sec[j][m], XS[m]) == pytest.approx(
+                np.trapezoid(sec_ref[j][m], XS[m]), rel=tol
+            )
+    aft = (XS > -0.9) & (XS < -0.2)
+    assert np.abs(sec[0][aft] - sec_ref[0][aft]).max() < 0.12 * np.abs(sec_ref[0][aft]).max()
+
+
+def test_quasi_steady_limit_convergence(wigley_steady_derivative):
+    """n_body 12 / 24 / 48 (the first surface panel halves with it): K33 −269.4 / −266.6 / −249.4,
+    K35 365.3 / 367.8 / 374.1, K53 −3.1 / −2.5 / 7.9, K55 −289.2 / −285.3 / −279.9 N/m, N, N m.
+    The steady solver at the same n_body: K33 −273.2 / −268.6 / −263.3, K35 356.5 / 362.1 /
+    368.4, K55 −289.8 / −285.3 / −281.0 — both drift with the first surface panel (at n_body 24
+    with it 0.008 … 0.0015 m the march's K33 is −274, −267, −260, −255, −249; the steady solver's
+    −269 → −264 for 0.0042 → 0.0021 m), the march's heave about twice as fast. Asserted against
+    the n_body-24 reference at n_body 12 and 48: K55 within 2.5 %, K35 3.5 %, K33 2 % at 12 and
+    8 % at 48 (what is reached: the heave column is not converged in the waterline panel size).
+    """
+    ref, _ = wigley_steady_derivative
+    for n_body, tol33 in ((12, 0.02), (48, 0.08)):
+        k, _ = _low_frequency_limit(n_body)
+        assert k.real[0, 0] == pytest.approx(ref[0, 0], rel=tol33), n_body
+        assert k.real[0, 1] == pytest.approx(ref[0, 1], rel=0.035), n_body
+        assert k.real[1, 1] == pytest.approx(ref[1, 1], rel=0.025), n_body
+
+
+def test_kramers_kronig_of_the_interaction_march():
+    """The march is causal however the interaction enters: heave and pitch A, B of the default
+    vessel at Fn 1.14 over 40 frequencies (1.5–60 rad/s) satisfy Kramers–Kronig to 3e-4 of each
+    entry's largest |A| (the linear theory's own solve: 4e-3 and 2.4e-2), tested < 1 %. (Its
+    values are not converged: at ω → 0 the flared hull gives K33 −1118 / −1256 / −1307 N/m at
+    n_body 12 / 24 / 48 against the steady solver's −222 … −247.)"""
+    hull = Hull.default()
+    u = 1.14 * math.sqrt(G * 2.0)
+    w = np.geomspace(1.5, 60.0, 40)
+    rc = interaction_coefficients(
+        march_interaction(hull, w, forward_speed=u, antisymmetric=False), dofs=("Heave", "Pitch")
+    )
+    dims = ("omega", "influenced_dof", "radiating_dof")
+    ds = xr.Dataset(
+        {"added_mass": (dims, rc.added_mass), "radiation_damping": (dims, rc.radiation_damping)},
+        coords={"omega": w, "influenced_dof": ["Heave", "Pitch"], "radiating_dof": ["Heave", "Pitch"]},
+    )
+    assert float(kramers_kronig_residual(ds).max()) < 0.01
 
 
 def test_prismatic_hull_has_no_interaction():
