@@ -34,6 +34,14 @@ steady
     The linear steady flow: wave resistance, wave profile, vertical force, the energy balance.
 equilibrium
     The dynamic sinkage and trim: weight against buoyancy and the steady force and moment.
+quasi_steady
+    The quasi-steady interaction: the steady force's change with heave and pitch beyond the
+    radiation theory's own ω → 0 stiffness; the waterline's fluid angle per station.
+interaction_terms, interaction_march
+    The interaction march with the free surface as control surface (ψ = Φ − Φ_p in the whole
+    fluid), the linear steady flow marched alongside; not in ``solve`` yet.
+forced
+    Forced heave and pitch of the hull in the nonlinear march: an independent reference.
 """
 
 from seakeep.hydro.twofive.equilibrium import SteadyEquilibrium, steady_equilibrium

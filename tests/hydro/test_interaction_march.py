@@ -190,7 +190,7 @@ def test_quasi_steady_limit_convergence(wigley_steady_derivative):
 
 
 def test_kramers_kronig_of_the_interaction_march():
-    """The march is causal however the interaction enters: heave and pitch A, B of the default
+    """The march is causal and dissipative however the interaction enters: heave and pitch A, B of the default
     vessel at Fn 1.14 over 40 frequencies (1.5–60 rad/s) satisfy Kramers–Kronig to 3e-4 of each
     entry's largest |A| (the linear theory's own solve: 4e-3 and 2.4e-2), tested < 1 %. (Its
     values are not converged: at ω → 0 the flared hull gives K33 −1118 / −1256 / −1307 N/m at
@@ -207,6 +207,13 @@ def test_kramers_kronig_of_the_interaction_march():
         coords={"omega": w, "influenced_dof": ["Heave", "Pitch"], "radiating_dof": ["Heave", "Pitch"]},
     )
     assert float(kramers_kronig_residual(ds).max()) < 0.01
+    # the diagonal damping stays positive, in the antisymmetric modes too (measured: B33 ≥ 143,
+    # B55 ≥ 54, B22 ≥ 36, B44 ≥ 0.22, B66 ≥ 18.6 over the 40 frequencies)
+    anti = interaction_coefficients(
+        march_interaction(hull, w, forward_speed=u, symmetric=False), dofs=("Sway", "Roll", "Yaw")
+    )
+    for b in (rc.radiation_damping, anti.radiation_damping):
+        assert np.all(np.diagonal(b, axis1=1, axis2=2) > 0)
 
 
 def test_prismatic_hull_has_no_interaction():
