@@ -7,9 +7,10 @@ import math
 
 import numpy as np
 
-from seakeep.errors import InputError
+from seakeep.errors import InputError, check_option
+from seakeep.hydro.twofive.quasi_steady import WALL_SIDED_DEG, waterline_corners
 
-__all__ = ["check_gravity", "check_positive", "frequencies", "headings"]
+__all__ = ["check_gravity", "check_interaction", "check_positive", "frequencies", "headings"]
 
 
 def frequencies(name, values) -> np.ndarray:
@@ -55,3 +56,39 @@ def headings(wave_direction) -> np.ndarray:
             f"{math.radians(bad):.6g} rad)."
         )
     return beta
+
+
+def check_interaction(interaction, steady_theory, *, theory, forward_speed, hull, dofs) -> None:
+    """Refuse an interaction option that has no meaning or is not verified for this case."""
+    if interaction is None:
+        return
+    check_option("interaction", interaction, ("quasi-steady", "march"))
+    check_option("steady_theory", steady_theory, ("linear", "nonlinear"))
+    if theory != "2.5d-linear" or forward_speed <= 0:
+        raise InputError(
+            f"interaction={interaction!r} is of the 2.5D theory at speed; got theory={theory!r} at "
+            f"{forward_speed:g} m/s: use theory='2.5d-linear' and forward_speed > 0."
+        )
+    if interaction != "march":
+        return
+    if steady_theory != "linear":
+        raise InputError(
+            "interaction='march' pairs the linear steady flow with the linear surface conditions; the "
+            "nonlinear pairing is not done: use steady_theory='linear', or interaction='quasi-steady'."
+        )
+    if "Roll" in dofs:
+        raise InputError(
+            "interaction='march' is not verified in roll (its particular solution's surface flux is "
+            "still differenced); leave 'Roll' out of dofs or use interaction='quasi-steady'."
+        )
+    x, alpha, _ = waterline_corners(hull)
+    bad = np.isfinite(alpha) & (alpha > math.radians(WALL_SIDED_DEG))
+    if bad.any():
+        k = int(np.flatnonzero(bad)[np.argmax(alpha[bad])])
+        raise InputError(
+            f"interaction='march' does not converge where the hull is flared at its waterline: {hull.name!r} "
+            f"is at {int(bad.sum())} of {int(np.isfinite(alpha).sum())} stations (fluid angle up to "
+            f"{math.degrees(alpha[k]):.1f} deg at x = {x[k]:.4g} m; wall-sided is 90, the steady flow's "
+            "second derivatives are then not integrable there: docs/validation.md §4); use "
+            "interaction='quasi-steady'."
+        )

@@ -11,7 +11,7 @@ from seakeep.conventions import G, dof_indices, encounter_frequency, froude_numb
 from seakeep.errors import InputError, check_option
 from seakeep.hydro.dataset import ExcitationArrays, RadiationArrays, SectionArrays, hydro_dataset
 from seakeep.hydro.geometry import Hull, hydrostatics
-from seakeep.hydro.inputs import check_gravity, check_positive, frequencies, headings
+from seakeep.hydro.inputs import check_gravity, check_interaction, check_positive, frequencies, headings
 from seakeep.hydro.strip import DOFS, StripResult, section_solutions, strip_excitation, strip_radiation
 from seakeep.hydro.twofive import (
     FN_MIN,
@@ -20,7 +20,8 @@ from seakeep.hydro.twofive import (
     march_radiation,
     radiation_coefficients,
 )
-from seakeep.hydro.twofive.quasi_steady import dataset_variables, quasi_steady
+from seakeep.hydro.twofive.interaction_march import interaction_coefficients, march_interaction
+from seakeep.hydro.twofive.quasi_steady import dataset_variables, quasi_steady, waterline_variables
 from seakeep.hydro.twofive.validity import validity
 
 __all__ = ["solve", "THEORIES", "radiation_omega_grid", "MAX_SECTION_BYTES", "MAX_SECTION_ENTRIES"]
@@ -105,7 +106,12 @@ def solve(
         the radiation theory's own (:func:`seakeep.hydro.twofive.quasi_steady.quasi_steady`), as
         ``interaction_stiffness`` with its standard error and the waterline diagnostics per
         station (``waterline_fluid_angle``, ``waterline_exponent``); nine steady flows more.
-        The interaction at finite ω (the seed's m_j terms) is not computed (docs/validation.md §4).
+        Or "march": the interaction at every ω, the radiation marched with the linear steady
+        flow's particular solutions and the free surface as the control surface
+        (:func:`seakeep.hydro.twofive.interaction_march.march_interaction`): the translation
+        identity exact, the Wigley's heave and pitch at ω → 0 the steady derivative within 2 %;
+        refused for a hull flared at its waterline (``waterline_m_integrable`` false anywhere: it
+        does not converge there) and for roll (not verified); docs/validation.md §4.
     steady_theory
         The steady flow of the interaction: "linear" or "nonlinear".
     progress
@@ -139,7 +145,7 @@ def solve(
     True
     """
     u, dofs, w = _check_inputs(hull, theory, forward_speed, dofs, omega)
-    _check_interaction(interaction, steady_theory, theory, u)
+    check_interaction(interaction, steady_theory, theory=theory, forward_speed=u, hull=hull, dofs=dofs)
     check_gravity(g)
     check_positive("rho", rho, "the water density, a finite number > 0 kg/m³ (sea water 1025, fresh 1000)")
     waves = _waves(wave_omega, wave_direction, u, g)
@@ -150,7 +156,7 @@ def solve(
     from tqdm.auto import tqdm  # here: the tqdm package alone takes ~60 ms to import
 
     bar = tqdm(
-        total=(3 if waves else 2) + (interaction is not None),
+        total=(3 if waves else 2) + (interaction == "quasi-steady"),
         desc=f"seakeep {theory}",
         disable=not progress,
         unit="stage",
@@ -158,7 +164,9 @@ def solve(
     sol = _section_solutions(wet, need, rho=rho, g=g, n_panels=n_panels)
     bar.update()
     march = (
-        _march(hull, w, u, rho=rho, g=g, dofs=dofs, n_panels=n_panels) if theory == "2.5d-linear" else None
+        _march(hull, w, u, rho=rho, g=g, dofs=dofs, n_panels=n_panels, interaction=interaction)
+        if theory == "2.5d-linear"
+        else None
     )
     rad = march.strip if march else strip_radiation(x, sol, w, forward_speed=u, theory=theory, dofs=dofs)
     bar.update()
@@ -170,7 +178,7 @@ def solve(
         )  # fmt: skip
         bar.update()
     qs = None
-    if interaction is not None:
+    if interaction == "quasi-steady":
         qs = quasi_steady(hull, forward_speed=u, steady_theory=steady_theory, rho=rho, g=g, n_panels=n_panels)
         bar.update()
     bar.close()
@@ -195,15 +203,21 @@ def solve(
         else f"{_LABELS[theory]}: no validity limit is imposed (strip theories lose "
         "accuracy at high speed and low frequency)",
     )
-    return _with_march_and_interaction(ds, march, qs, hull, dofs, rad.x if keep_sections else None)
+    return _with_march_and_interaction(
+        ds, march, qs, hull, dofs, rad.x if keep_sections else None, interaction
+    )
 
 
-def _with_march_and_interaction(ds, march, qs, hull, dofs, section_x):
-    """The 2.5D theory's Froude-number attributes and the quasi-steady interaction's variables."""
+def _with_march_and_interaction(ds, march, qs, hull, dofs, section_x, interaction):
+    """The 2.5D theory's Froude-number attributes and the interaction's variables."""
     if qs is not None:
         extra, stations = dataset_variables(qs, hull, dofs, section_x=section_x)
         ds = ds.assign_coords(station=stations).assign(extra)
         ds = ds.assign_attrs(interaction="quasi-steady", interaction_steady_theory=qs.steady_theory)
+    elif interaction == "march":
+        extra, stations = waterline_variables(hull)
+        ds = ds.assign_coords(station=stations).assign(extra)
+        ds = ds.assign_attrs(interaction="march", interaction_steady_theory="linear")
     if march is None:
         return ds
     return ds.assign_attrs(
@@ -277,18 +291,6 @@ def _excitation(waves, loads) -> ExcitationArrays | None:
     )
 
 
-def _check_interaction(interaction, steady_theory, theory, u) -> None:
-    if interaction is None:
-        return
-    check_option("interaction", interaction, ("quasi-steady",))
-    check_option("steady_theory", steady_theory, ("linear", "nonlinear"))
-    if theory != "2.5d-linear" or u <= 0:
-        raise InputError(
-            f"interaction={interaction!r} is of the 2.5D theory at speed; got theory={theory!r} at "
-            f"{u:g} m/s: use theory='2.5d-linear' and forward_speed > 0."
-        )
-
-
 def _check_inputs(hull, theory, forward_speed, dofs, omega):
     if not isinstance(hull, Hull):
         raise InputError(
@@ -358,12 +360,10 @@ class _March:
     froude_valid: bool
 
 
-def _march(hull, w, u, *, rho, g, dofs, n_panels) -> _March:
+def _march(hull, w, u, *, rho, g, dofs, n_panels, interaction=None) -> _March:
     valid = validity(w, u, g)
     fn, fn_ok = froude_validity(hull, u, g)
-    res = march_radiation(
-        hull,
-        w,
+    kw = dict(
         forward_speed=u,
         rho=rho,
         g=g,
@@ -371,7 +371,10 @@ def _march(hull, w, u, *, rho, g, dofs, n_panels) -> _March:
         symmetric=any(d in dofs for d in ("Heave", "Pitch")),
         antisymmetric=any(d in dofs for d in ("Sway", "Roll", "Yaw")),
     )
-    rc = radiation_coefficients(res, dofs=dofs)
+    if interaction == "march":
+        rc = interaction_coefficients(march_interaction(hull, w, **kw), dofs=dofs)
+    else:
+        rc = radiation_coefficients(march_radiation(hull, w, **kw), dofs=dofs)
     rad = StripResult(
         omega=w,
         x=rc.x,

@@ -49,8 +49,21 @@ STENCIL = (-2.0, -1.0, 0.0, 1.0, 2.0)
 #: The two small frequencies ω √(L/g) of the radiation theory's own ω → 0 stiffness (the real
 #: part of −ω²A + iωB is even in ω: extrapolated in ω² from these two).
 LOW_OMEGA = (0.05, 0.1)
+#: A waterline within this fluid angle [deg] counts as wall-sided (the m_j integrable there).
+WALL_SIDED_DEG = 90.5
 
-__all__ = ["LOW_OMEGA", "STENCIL", "QuasiSteady", "quasi_steady", "speed_stiffness"]
+__all__ = [
+    "LOW_OMEGA",
+    "STENCIL",
+    "WALL_SIDED_DEG",
+    "QuasiSteady",
+    "dataset_variables",
+    "quasi_steady",
+    "speed_stiffness",
+    "stencil_slope",
+    "waterline_corners",
+    "waterline_variables",
+]
 
 
 @dataclass(frozen=True)
@@ -256,6 +269,21 @@ def waterline_corners(hull: Hull):
     return np.array(xs), a, math.pi / (2 * a) - 2.0
 
 
+def waterline_variables(hull: Hull):
+    """The hydro dataset's waterline diagnostics of :func:`waterline_corners` on ``station`` and the
+    stations (X,) [m]: ``waterline_fluid_angle``, ``waterline_exponent`` and the flag
+    ``waterline_m_integrable`` — where the seed's m_j are integrable along the hull: tumblehome, or
+    wall-sided within :data:`WALL_SIDED_DEG` (the quasi-steady interaction needs no m_j and is
+    applied at every station; the interaction march is refused where the flag is false)."""
+    xs, alpha, expo = waterline_corners(hull)
+    ok = np.isfinite(alpha) & (alpha <= math.radians(WALL_SIDED_DEG))
+    return {
+        "waterline_fluid_angle": (("station",), alpha),
+        "waterline_exponent": (("station",), expo),
+        "waterline_m_integrable": (("station",), ok),
+    }, xs
+
+
 def _end_tangent(y, z):
     """The tangent (dy/ds, dz/ds) at the first point of a polyline: the derivative at s = 0 of
     the parabolas through its first three points in chord length (the first chord with two)."""
@@ -281,16 +309,8 @@ def dataset_variables(qs: QuasiSteady, hull: Hull, dofs, *, section_x=None) -> d
         for b, j in at:
             dc[a, b], de[a, b] = qs.stiffness[i, j], qs.derivative_error[i, j]
     pair = ("influenced_dof", "radiating_dof")
-    xs, alpha, expo = waterline_corners(hull)
-    out = {
-        "interaction_stiffness": (pair, dc),
-        "interaction_stiffness_error": (pair, de),
-        "waterline_fluid_angle": (("station",), alpha),
-        "waterline_exponent": (("station",), expo),
-        # where the seed's m_j would be integrable along the hull: tumblehome, or wall-sided within
-        # half a degree (the quasi-steady interaction needs no m_j and is applied at every station)
-        "waterline_m_integrable": (("station",), np.isfinite(alpha) & (alpha <= math.radians(90.5))),
-    }
+    diag, xs = waterline_variables(hull)
+    out = {"interaction_stiffness": (pair, dc), "interaction_stiffness_error": (pair, de), **diag}
     if section_x is not None:
         xv = np.asarray(section_x, float)
         sec = np.zeros((xv.size, n, n))

@@ -165,8 +165,9 @@ def _quasi_steady_lines(hull, speed, w) -> None:
         f"({pct[0]:+.1f} % of C33), dC55 {dc[1, 1]:.4g} +- {err[1, 1]:.2g} N m/rad ({pct[1]:+.1f} % "
         f"of C55), dC35 {dc[0, 1]:.4g} N/rad, dC53 {dc[1, 0]:.4g} N m/m; the seed's m_j terms would "
         f"not be integrable at the waterline of {flared} of {np.isfinite(alpha).sum()} stations "
-        "(flared, fluid angle > 90 deg): the interaction at finite omega is not computed "
-        "(docs/validation.md §4)"
+        "(flared, fluid angle > 90 deg), so the interaction march (interaction='march', the interaction "
+        "at every omega; on a wall-sided Wigley its omega -> 0 limit is the steady derivative within 2 %) "
+        "refuses it (docs/validation.md §4)"
     )
 
 

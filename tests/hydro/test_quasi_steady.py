@@ -18,6 +18,7 @@ import pytest
 from seakeep.errors import InputError
 from seakeep.hydro import Hull, load, solve, to_netcdf
 from seakeep.hydro.rao import rao
+from seakeep.hydro.twofive.interaction_march import interaction_coefficients, march_interaction
 from seakeep.hydro.twofive.quasi_steady import STENCIL, quasi_steady, stencil_slope, waterline_corners
 from seakeep.sim.builtin import default_mass_properties
 
@@ -126,3 +127,37 @@ def test_the_interaction_is_refused_where_it_has_no_meaning():
         solve(hull, forward_speed=5.0, omega=[8.0], theory="stf", interaction="quasi-steady")
     with pytest.raises(InputError, match="interaction"):
         solve(hull, forward_speed=5.0, omega=[8.0], theory="2.5d-linear", interaction="full")
+
+
+def test_the_interaction_march_through_solve():
+    """``interaction="march"``: on a prismatic hull (U·n1 = 0, no steady flow) it is the linear
+    theory on the march's own grid to 1e-4 in sway, heave, pitch and yaw — the issue's identity
+    through the API — and within 2.7e-4 of ``"2.5d-linear"``'s A and B on that theory's grid (the
+    interaction march's grid also meets the steady flow's limits: a discretisation difference,
+    not an interaction); the Wigley (wall-sided at its waterline) is accepted with its
+    diagnostics; the flared default vessel, roll and the nonlinear pairing are refused, saying
+    why."""
+    prism = Hull.prismatic(section="rectangle", beam=0.2, draft=0.1, length=1.0)
+    dofs = ("Sway", "Heave", "Pitch", "Yaw")
+    kw = dict(forward_speed=3.0, omega=[6.0, 12.0], theory="2.5d-linear", dofs=dofs)
+    lin, on = solve(prism, **kw), solve(prism, interaction="march", **kw)
+    off = interaction_coefficients(
+        march_interaction(prism, np.array([6.0, 12.0]), forward_speed=3.0, interaction=False), dofs=dofs
+    )
+    for v, ref in (("added_mass", off.added_mass), ("radiation_damping", off.radiation_damping)):
+        assert np.abs(on[v].values - ref).max() <= 1e-4 * np.abs(ref).max()
+        assert np.abs(on[v].values - lin[v].values).max() <= 5e-4 * np.abs(lin[v].values).max()
+    assert on.attrs["interaction"] == "march"
+    wig = solve(Hull.wigley(length=2.0, beam=0.2, draft=0.125), forward_speed=4.4, omega=[8.0],
+                theory="2.5d-linear", dofs=("Heave",), interaction="march")  # fmt: skip
+    assert bool(wig.waterline_m_integrable.values[np.isfinite(wig.waterline_fluid_angle.values)].all())
+    hull = Hull.default(n_stations=11)
+    with pytest.raises(InputError, match="flared at its waterline"):
+        solve(
+            hull, forward_speed=5.0, omega=[8.0], theory="2.5d-linear", dofs=("Heave",), interaction="march"
+        )
+    with pytest.raises(InputError, match="roll"):
+        solve(prism, forward_speed=3.0, omega=[8.0], theory="2.5d-linear", interaction="march")
+    with pytest.raises(InputError, match="nonlinear pairing"):
+        solve(prism, forward_speed=3.0, omega=[8.0], theory="2.5d-linear", dofs=("Heave",),
+              interaction="march", steady_theory="nonlinear")  # fmt: skip

@@ -8,7 +8,7 @@ import math
 import numpy as np
 import pytest
 
-from seakeep.hydro import Hull
+from seakeep.hydro import Hull, MassProperties
 from seakeep.sim import Sea, VesselModel, simulate
 from seakeep.sim.builtin import DEFAULT_SCALE, default_mass_properties
 
@@ -66,6 +66,26 @@ def test_the_quasi_steady_vessel_follows_its_rao_in_the_time_domain(vessels, ome
     rao = qs.rao([omega], [math.pi])
     we = float(rao["encounter_omega"].values[0, 0])
     run = simulate(qs, Sea.regular(amplitude=0.2, omega=omega, direction=math.pi), duration=400.0, dt=0.02)
+    ratio = _amplitudes(run, we) / rao.values[0, 0]
+    assert np.abs(np.abs(ratio) - 1).max() < 0.02
+    assert np.degrees(np.abs(np.angle(ratio))).max() < 3.0
+
+
+def test_a_vessel_built_on_the_interaction_march_is_stable_and_follows_its_rao():
+    """A 40 m Wigley hull at Fn 0.6 built with ``interaction="march"`` (the radiation with the
+    steady flow's interaction at every frequency): the fit is stable (growth −0.117 1/s, the
+    linear build's −0.006) and heave and pitch in regular head waves follow its RAO within 2 % and
+    3° (measured 0.01 % at ω = 0.8 rad/s, near the heave resonance, where the interaction raises
+    the heave RAO from 1.70 to 2.14)."""
+    hull = Hull.wigley(length=40.0, beam=4.0, draft=2.5)
+    mass = MassProperties.from_displacement(hull, vcg=0.0)
+    v = VesselModel.build(
+        hull, mass=mass, forward_speed=0.6 * math.sqrt(9.81 * 40.0), interaction="march", cache=False
+    )
+    assert v.max_growth_rate() < 0
+    rao = v.rao([0.8], [math.pi])
+    we = float(rao["encounter_omega"].values[0, 0])
+    run = simulate(v, Sea.regular(amplitude=0.2, omega=0.8, direction=math.pi), duration=400.0, dt=0.02)
     ratio = _amplitudes(run, we) / rao.values[0, 0]
     assert np.abs(np.abs(ratio) - 1).max() < 0.02
     assert np.degrees(np.abs(np.angle(ratio))).max() < 3.0
