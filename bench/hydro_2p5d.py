@@ -67,6 +67,7 @@ def main() -> int:
         f"{t_nl / steady['best_s']:.1f}x the linear steady flow (target < 10x)"
     )
     print(f"2.5D / STF time: {ratio:.2f} (target < 3); 2.5D radiation and steady flow targets < 1 s")
+    inter = _interaction_rows(hull, rows[0]["best_s"])
     sys.path.insert(0, str(Path(__file__).parent))
     from _report import write
 
@@ -76,10 +77,40 @@ def main() -> int:
             "targets": {"2.5d_s": 1.0, "steady_s": 1.0, "ratio_to_stf": 3.0, "nonlinear_to_linear": 10.0},
             "ratio_to_stf": ratio,
             "nonlinear_to_linear": t_nl / steady["best_s"],
-            "results": rows + [steady, nonlinear],
+            "results": rows + [steady, nonlinear] + inter,
         },
     )
     return 0
+
+
+def _interaction_rows(hull, t_linear):
+    """Issue 18: the interaction (target: under 3x the linear theory's time, 40 frequencies). The
+    quasi-steady option on the default vessel (5 DOFs, as the linear row); the interaction march on
+    a Wigley hull (the default vessel's flared waterline is refused), sway, heave, pitch and yaw,
+    beside the linear theory on the same hull."""
+    from seakeep.hydro import Hull, solve
+
+    u = 0.57 * math.sqrt(9.81 * hull.length)
+    omega = np.linspace(1.5, 30.0, 40)
+    best, med = _best(lambda: solve(hull, forward_speed=u, omega=omega, theory="2.5d-linear",
+                                    interaction="quasi-steady"))  # fmt: skip
+    out = [
+        {"theory": "2.5d-linear+quasi-steady", "best_s": best, "median_s": med, "to_linear": best / t_linear}
+    ]
+    wig, four = Hull.wigley(length=2.0, beam=0.2, draft=0.125), ("Sway", "Heave", "Pitch", "Yaw")
+    uw = math.sqrt(9.81 * 2.0)
+    lin = _best(lambda: solve(wig, forward_speed=uw, omega=omega, theory="2.5d-linear", dofs=four))[0]
+    best, med = _best(lambda: solve(wig, forward_speed=uw, omega=omega, theory="2.5d-linear", dofs=four,
+                                    interaction="march"))  # fmt: skip
+    out.append(
+        {"theory": "2.5d-linear+march (Wigley)", "best_s": best, "median_s": med, "to_linear": best / lin}
+    )
+    q = out[0]
+    print(f"{'quasi-steady':<12} {q['best_s']:>9.3f} {q['median_s']:>11.3f}  the radiation case + "
+          f"interaction='quasi-steady': {q['to_linear']:.1f}x the linear theory (target < 3x)")  # fmt: skip
+    print(f"{'march':<12} {best:>9.3f} {med:>11.3f}  Wigley Fn 1, 40 w, 4 DOFs, interaction='march': "
+          f"{best / lin:.2f}x the linear theory's {lin:.3f} s (target < 3x)")  # fmt: skip
+    return out
 
 
 if __name__ == "__main__":
