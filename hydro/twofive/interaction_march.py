@@ -70,7 +70,7 @@ import numpy as np
 from seakeep.arrays import readonly
 from seakeep.errors import InputError, check_option
 from seakeep.hydro.geometry import Hull
-from seakeep.hydro.strip import DOFS, assemble, row_weights
+from seakeep.hydro.strip import DOFS, row_weights
 from seakeep.hydro.twofive.cross import CrossSection
 from seakeep.hydro.twofive.grid import MarchSettings, march_geometry, shift, thin_geometry, verlet
 from seakeep.hydro.twofive.interaction_terms import (
@@ -79,7 +79,7 @@ from seakeep.hydro.twofive.interaction_terms import (
     surface_derivatives,
     vertical_velocity_flux,
 )
-from seakeep.hydro.twofive.radiation import RadiationCoefficients
+from seakeep.hydro.twofive.radiation import RadiationCoefficients, assembled_coefficients
 
 __all__ = ["InteractionMarch", "march_interaction", "interaction_coefficients"]
 
@@ -386,14 +386,4 @@ def interaction_coefficients(
             extra = extra + u * wk * gi[:, r, 0][:, None]
         return hs[:, :, r, jm].T, extra.T
 
-    am, bm, sam, sbm = assemble(sectional, dofs, x, w, u, leading_edge=True)
-    return RadiationCoefficients(
-        dofs=tuple(dofs),
-        omega=readonly(w),
-        added_mass=readonly(am),
-        radiation_damping=readonly(bm),
-        section_added_mass=readonly(sam),
-        section_radiation_damping=readonly(sbm),
-        x=readonly(x),
-        forward_speed=u,
-    )
+    return assembled_coefficients(sectional, dofs, x, w, u)

@@ -61,7 +61,13 @@ from seakeep.hydro.twofive.grid import (
 from seakeep.hydro.twofive.thin import march_thin
 from seakeep.hydro.twofive.validity import longest_valid_wave
 
-__all__ = ["RadiationMarch", "RadiationCoefficients", "march_radiation", "radiation_coefficients"]
+__all__ = [
+    "RadiationMarch",
+    "RadiationCoefficients",
+    "assembled_coefficients",
+    "march_radiation",
+    "radiation_coefficients",
+]
 
 
 @dataclass(frozen=True)
@@ -318,6 +324,12 @@ def radiation_coefficients(res: RadiationMarch, *, dofs=DOFS) -> RadiationCoeffi
         # the sheet's Leibniz term: the local force is w (iωH − U (dH/dx − E)), so + U w E
         return h.T, (None if e is None else u * row_weights(k, x)[0] * e.T)
 
+    return assembled_coefficients(sectional, dofs, x, w, u)
+
+
+def assembled_coefficients(sectional, dofs, x, w, u: float) -> RadiationCoefficients:
+    """The :class:`RadiationCoefficients` of sectional integrals ``sectional(k, j)`` (the
+    :func:`seakeep.hydro.strip.assemble` callback) on stations x (X,) at frequencies w (W,)."""
     am, bm, sam, sbm = assemble(sectional, dofs, x, w, u, leading_edge=True)
     return RadiationCoefficients(
         dofs=tuple(dofs),
