@@ -25,10 +25,13 @@ The derivative is the least-squares slope of the steady force over a symmetric s
 attitudes, not a two-point difference: the steady marches' forces are not smooth in the attitude
 at the level of a few tenths of a newton (on the default vessel at Fn 1.14 the linear F3 scatters
 by ~0.2 N about its trend over ±4 mm of heave, the start of the march and its panels move with
-the waterline; the nonlinear one by ~0.7 N, its jet cuts), and a slope over ±``span`` has that
+the waterline; the nonlinear one by ~0.7 N, its jet cuts), and a slope over the stencil has that
 noise's standard error, which is reported. What this is not: the interaction at finite ω (the
 seed: "when we do the calculations for finite ω-value, the interaction with the local steady
-flow is not the same as for ω = 0").
+flow is not the same as for ω = 0"). Against forced heave in the nonlinear march (the default
+vessel, Fn 1.14, ω√(L/g) = 4.97) it brings the linear theory's A33 from −21 % to −9 % of the
+forced value but moves A55 the wrong way, and leaves the damping alone, where the two differ
+most (docs/validation.md §4).
 """
 
 from __future__ import annotations
