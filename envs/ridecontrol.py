@@ -8,10 +8,9 @@ env with the same seed, step for step.
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
+from seakeep.envs.actions import REAL, checked_action, checked_actions
 from seakeep.envs.ridecore import RIDECONTROL_OBSERVATION, RideControlCore, ride_control_vessel
 from seakeep.envs.single import CoreEnv
 from seakeep.errors import DimensionError, InputError
@@ -128,41 +127,17 @@ class RideControlEnv(CoreEnv):
 
 
 # -- the actions (the checks of TrimTab-v0's for 3 or 4 named entries) -------------------------
-_REAL = frozenset("biuf")
-
-
-def check_ride_action(action, space) -> tuple:
-    """The single env's action as a tuple of floats (``space.shape`` (3,) or (4,)), or
+def check_ride_action(action, space) -> list:
+    """The single env's action as a list of floats (``space.shape`` (3,) or (4,)), or
     :class:`InputError` (:class:`DimensionError` for a wrong shape, a scalar included) for
     non-numbers, NaN or ±inf. Finite values outside [-1, 1] pass (the core clips them)."""
-    a = action if type(action) is np.ndarray else _as_array(action, space, "action")
-    if a.shape != space.shape or a.dtype.kind not in _REAL:
-        _refuse(action, a, space, "action")
-    vals = a.tolist()
-    for x in vals:
-        if not math.isfinite(x):
-            _refuse(action, a, space, "action")
-    return vals
+    return checked_action(action, space, refuse=_refuse, want=_want)
 
 
 def check_ride_actions(actions, space) -> np.ndarray:
     """The vector env's actions as an array of ``space.shape`` (num_envs, 3 or 4), or
     :class:`InputError` naming the copies whose row is NaN or ±inf (the batch checked at once)."""
-    a = actions if type(actions) is np.ndarray else _as_array(actions, space, "actions")
-    if a.shape != space.shape or a.dtype.kind not in _REAL or not math.isfinite(a.sum()):
-        if a.shape != space.shape or a.dtype.kind not in _REAL or not np.isfinite(a).all():
-            _refuse(actions, a, space, "actions")
-    return a
-
-
-def _as_array(x, space, name) -> np.ndarray:
-    try:
-        return np.asarray(x)
-    except (TypeError, ValueError) as exc:  # ragged nested sequences, objects numpy refuses
-        raise InputError(
-            f"{name} must be an array of real numbers; got {type(x).__name__} {x!r:.60}, which numpy "
-            f"cannot make an array of ({exc}); {_want(space)}."
-        ) from None
+    return checked_actions(actions, space, refuse=_refuse, want=_want)
 
 
 def _want(space) -> str:
@@ -177,7 +152,7 @@ def _refuse(x, a: np.ndarray, space, name: str):
     """Raise the error that says what is wrong with ``x`` (``a`` its array)."""
     want, shape = _want(space), space.shape
     got = f"an array of shape {a.shape} and dtype {a.dtype}"
-    if a.dtype.kind not in _REAL:
+    if a.dtype.kind not in REAL:
         raise InputError(f"{name} must be real numbers; got {got} ({x!r:.60}); {want}.")
     if a.shape != shape:
         fix = f"pass np.full({shape}, value)" if a.ndim == 0 else f"pass an array of shape {shape}"

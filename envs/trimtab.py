@@ -8,10 +8,9 @@ copy i of a vector env is the single env with the same seed, step for step.
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
+from seakeep.envs.actions import REAL, checked_action, checked_actions, show
 from seakeep.envs.core import HEADINGS_DEG, RideCore, default_env_vessel
 from seakeep.envs.single import CoreEnv
 from seakeep.errors import DimensionError, InputError
@@ -110,11 +109,6 @@ class TrimTabEnv(CoreEnv):
 
 
 # -- the actions the envs take (issue 20) ------------------------------------------------------
-#: dtype kinds of an action: bool, signed and unsigned integers, floats (as Box.contains casts them)
-_REAL = frozenset("biuf")
-_PAIR = (2,)  # the shape of the env's action space (port, starboard)
-
-
 def check_action(action, space) -> tuple:
     """The single env's action as two floats (port, starboard), or :class:`InputError`.
 
@@ -122,14 +116,9 @@ def check_action(action, space) -> tuple:
     (not broadcast: gymnasium's own Box envs do not take one either), None, a string, shape (3,)
     — (:class:`DimensionError` for a wrong shape) and NaN or ±inf. Finite values outside
     [-1, 1] pass: :meth:`RideCore.command` clips them. ``space`` (the env's action space) is
-    named in the messages. About 1 µs on a (2,) array.
+    named in the messages (:func:`seakeep.envs.actions.checked_action`).
     """
-    a = action if type(action) is np.ndarray else _as_array(action, space, "action")
-    if a.shape != _PAIR or a.dtype.kind not in _REAL:
-        _refuse(action, a, space, "action")
-    a0, a1 = a.tolist()  # Python floats (ints, bools): exactly float(a[0]), float(a[1])
-    if not (math.isfinite(a0) and math.isfinite(a1)):
-        _refuse(action, a, space, "action")
+    a0, a1 = checked_action(action, space, refuse=_refuse, want=_want)
     return a0, a1
 
 
@@ -137,23 +126,7 @@ def check_actions(actions, space) -> np.ndarray:
     """The vector env's actions as an array of ``space.shape`` (num_envs, 2), or
     :class:`InputError` (:class:`DimensionError` for a wrong shape) naming the copies whose
     row is NaN or ±inf — checked on the whole batch at once. Out-of-bounds values pass (clipped)."""
-    a = actions if type(actions) is np.ndarray else _as_array(actions, space, "actions")
-    # a NaN or ±inf makes the sum non-finite; a finite batch's sum is finite unless it overflows
-    # (values near the float's limit), which the exact test then clears: half np.isfinite(a).all()'s cost
-    if a.shape != space.shape or a.dtype.kind not in _REAL or not math.isfinite(a.sum()):
-        if a.shape != space.shape or a.dtype.kind not in _REAL or not np.isfinite(a).all():
-            _refuse(actions, a, space, "actions")
-    return a
-
-
-def _as_array(x, space, name) -> np.ndarray:
-    try:
-        return np.asarray(x)
-    except (TypeError, ValueError) as exc:  # ragged nested sequences, objects numpy refuses
-        raise InputError(
-            f"{name} must be an array of real numbers; got {_show(x)}, which numpy cannot make an array "
-            f"of ({exc}); {_want(space)}. Pass a numpy float array of shape {space.shape}."
-        ) from None
+    return checked_actions(actions, space, refuse=_refuse, want=_want)
 
 
 def _want(space) -> str:
@@ -163,23 +136,13 @@ def _want(space) -> str:
     )
 
 
-def _show(x, a=None) -> str:
-    """What was received, briefly (``a``: its array, for the shape)."""
-    if isinstance(x, np.ndarray):
-        body = np.array2string(x, threshold=8, edgeitems=2, separator=", ", max_line_width=200)
-        return f"an array of shape {x.shape} and dtype {x.dtype}: {body.replace(chr(10), '')}"
-    text = repr(x)
-    shape = "" if a is None else f" (shape {a.shape}, dtype {a.dtype})"
-    return f"{type(x).__name__} {text if len(text) <= 60 else text[:57] + '...'}{shape}"
-
-
 def _refuse(x, a: np.ndarray, space, name: str):
     """Raise the error that says what is wrong with ``x`` (``a`` its array)."""
     want = _want(space)
     example = f"np.zeros({space.shape}, np.float32)"
-    if a.dtype.kind not in _REAL:
+    if a.dtype.kind not in REAL:
         raise InputError(
-            f"{name} must be real numbers; got {_show(x, a)}; {want}. "
+            f"{name} must be real numbers; got {show(x, a)}; {want}. "
             f"Pass a numpy float array of shape {space.shape}, e.g. {example}."
         )
     if a.shape != space.shape:
@@ -188,7 +151,7 @@ def _refuse(x, a: np.ndarray, space, name: str):
             if a.ndim == 0
             else f"Pass an array of shape {space.shape}, e.g. {example}."
         )
-        raise DimensionError(f"{name} must have shape {space.shape}; got {_show(x, a)}; {want}. {fix}")
+        raise DimensionError(f"{name} must have shape {space.shape}; got {show(x, a)}; {want}. {fix}")
     bad = ~np.isfinite(a)
     if a.ndim > 1:
         rows = np.flatnonzero(bad.any(axis=1))
@@ -201,6 +164,6 @@ def _refuse(x, a: np.ndarray, space, name: str):
         )
     where = ", ".join(f"{name}[{i}] = {a[i]}" for i in np.flatnonzero(bad))
     raise InputError(
-        f"{name} must be finite; got {_show(x, a)} ({where}); {want}. Fix the policy's output "
+        f"{name} must be finite; got {show(x, a)} ({where}); {want}. Fix the policy's output "
         "(the env was not stepped)."
     )
